@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.20)
+project(Particula LANGUAGES C CXX VERSION 0.1.0)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# Every dependency comes from Debian's packages (scripts/setup installs them).
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(GSL REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
+find_package(Threads REQUIRED)
+find_path(TOML11_INCLUDE_DIR toml.hpp REQUIRED)
+find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
+
+# The git revision is stamped into every output (resolved case, reports).
+execute_process(COMMAND git rev-parse --short=12 HEAD
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+  OUTPUT_VARIABLE PARTICULA_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT PARTICULA_GIT_REVISION)
+  set(PARTICULA_GIT_REVISION "unknown")
+endif()
+
+add_compile_options(-Wall -Wextra)
+
+enable_testing()
+add_subdirectory(verification/analytic)
+add_subdirectory(solver)
+add_subdirectory(verification)

@@ -1,0 +1,31 @@
+configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/version.hpp @ONLY)
+
+add_library(particula_solver STATIC
+  case/case_parser.cpp
+  case/toml_reader.cpp
+  scene/geometry.cpp
+  scene/build_scene.cpp
+  neighbours/cell_list.cpp
+  bodies/rigid_body.cpp
+  sim/models.cpp
+  sim/evaluate.cpp
+  sim/simulation.cpp
+  sim/stability.cpp
+  io/atomic_file.cpp
+  io/h5.cpp
+  io/snapshot.cpp
+  io/series.cpp
+  io/checkpoint.cpp
+  run/runner.cpp
+)
+target_include_directories(particula_solver PUBLIC
+  ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated ${TOML11_INCLUDE_DIR} ${HDF5_INCLUDE_DIRS})
+target_link_libraries(particula_solver PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX ${HDF5_C_LIBRARIES})
+target_compile_definitions(particula_solver PUBLIC ${HDF5_DEFINITIONS})
+
+add_executable(particula
+  cli/main.cpp
+  cli/run_command.cpp
+)
+target_include_directories(particula PRIVATE ${CLI11_INCLUDE_DIR})
+target_link_libraries(particula PRIVATE particula_solver)

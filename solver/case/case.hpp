@@ -1,0 +1,128 @@
+#pragma once
+// A case as plain values, every default filled in. Built from a TOML file by case_parser.hpp;
+// the schema is documented in docs/case-files.md.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/domain.hpp"
+#include "physics/models.hpp"
+#include "physics/tait.hpp"
+
+namespace particula {
+
+enum class ShapeKind { rectangle, circle, annulus, polygon, tank };
+
+// A region of the plane. Rectangles are given by their lower and upper corners (before rotation
+// about their centre by `angle`); a tank is the open-top box of walls around an inner rectangle,
+// `layers` particles thick; circles and annuli may be filled on polar rings (polar = true).
+struct Shape {
+  ShapeKind kind = ShapeKind::rectangle;
+  Vec lo = Vec::Zero(), hi = Vec::Zero();  // rectangle, tank (inner box)
+  double angle = 0.0;                      // rectangle rotation [rad]
+  Vec centre = Vec::Zero();                // circle, annulus
+  double radius = 0.0;                     // circle
+  double r_inner = 0.0, r_outer = 0.0;     // annulus
+  std::vector<Vec> vertices;               // polygon, counter-clockwise
+  bool polar = false;                      // circle/annulus: fill on rings
+  int layers = 0;                          // tank: wall thickness in particles (0: from support)
+  bool closed_top = false;                 // tank: close the top as well
+  double thickness = 0.0;                  // tank: wall thickness [m], set when the scene is built
+
+  Vec centroid() const;
+  bool contains(const Vec& x) const;       // tank: inside the wall band
+};
+
+enum class FluidInit { rest, hydrostatic };
+
+struct FluidRegion {
+  Shape shape;
+  FluidInit init = FluidInit::rest;
+  double surface = 0.0;  // free-surface height for the hydrostatic start [m]
+  Vec velocity = Vec::Zero();
+};
+
+enum class WallMotion { fixed, rotation };
+
+struct WallSpec {
+  Shape shape;
+  WallMotion motion = WallMotion::fixed;
+  Vec centre = Vec::Zero();  // rotation centre [m]
+  double omega = 0.0;        // angular velocity [rad/s]; the wall keeps its place (symmetric walls)
+};
+
+struct BodySpec {
+  std::string name;
+  Shape shape;
+  double density = 0.0;       // [kg/m^3]
+  Vec velocity = Vec::Zero();
+  double angular_velocity = 0.0;
+  bool fixed = false;         // held in place (a fixed obstacle that still reports its force)
+};
+
+struct ProbeSpec {
+  std::string name;
+  Vec position = Vec::Zero();
+};
+
+struct FluidProperties {
+  double rho0 = 1000.0;   // [kg/m^3]
+  double c_s = 0.0;       // [m/s]
+  double gamma = 7.0;
+  double mu = 0.0;        // dynamic viscosity [Pa s]
+  NegativePressure negative_pressure = NegativePressure::allow;
+  TaitEOS eos() const { return {rho0, c_s, gamma, negative_pressure}; }
+};
+
+struct Numerics {
+  double dx = 0.0;
+  double h_over_dx = 1.3;
+  std::string kernel = "wendland_c2";
+  DensityModel density = DensityModel::continuity;
+  double density_diffusion = 0.1;  // delta of Molteni & Colagrossi 2009
+  ViscosityModel viscosity = ViscosityModel::full_stress;
+  double alpha = 0.0, beta = 0.0;  // Monaghan 1992 artificial viscosity
+  WallCondition wall = WallCondition::no_slip;
+  double cfl = 0.25, cfl_viscous = 0.125, cfl_force = 0.25;
+  double dt_max = 1e30;
+  double dt_min = 0.0;             // below this the run is declared unstable
+  double h() const { return h_over_dx * dx; }
+};
+
+// Normal spring-dashpot contact between solid particles of different bodies (or a body and a
+// wall), with Coulomb friction; see bodies/contact.hpp.
+struct ContactModel {
+  double stiffness = 0.0;     // per particle pair [N/m per m]; 0: from the rule in contact.hpp
+  double restitution = 0.2;
+  double friction = 0.3;
+};
+
+struct OutputSpec {
+  double end_time = 1.0;
+  double interval = 0.1;
+  bool snapshots = true;
+};
+
+struct StabilityLimits {
+  double density_ratio_max = 1.3;  // rho/rho0 outside [1/max, max] stops the run
+};
+
+struct Case {
+  std::string name;
+  std::string description;
+  std::string source;        // the file it was read from
+  FluidProperties fluid;
+  Numerics numerics;
+  Vec gravity = Vec(0.0, -9.81);
+  std::optional<Domain> domain;  // none: the bounding box of the particles plus a margin
+  std::vector<FluidRegion> fluid_regions;
+  std::vector<WallSpec> walls;
+  std::vector<BodySpec> bodies;
+  std::vector<ProbeSpec> probes;
+  ContactModel contact;
+  OutputSpec output;
+  StabilityLimits limits;
+  std::string resolved_toml;  // the case with every default filled, as TOML
+};
+
+}  // namespace particula

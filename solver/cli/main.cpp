@@ -1,0 +1,30 @@
+// particula: the command-line entry point. Each subcommand lives in its own file.
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "case/toml_reader.hpp"
+#include "cli/exit_codes.hpp"
+#include "cli/run_command.hpp"
+#include "version.hpp"
+
+int main(int argc, char** argv) {
+  using namespace particula;
+  CLI::App app{"Particula: 2D weakly compressible SPH with rigid bodies, and its verification catalogue"};
+  app.set_version_flag("--version", std::string("particula ") + build_revision() + " (" + build_type() + ")");
+  app.require_subcommand(1);
+  int exit_code = exit_codes::ok;
+  add_run_command(app, exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : exit_codes::usage;
+  } catch (const CaseError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return exit_codes::usage;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return exit_codes::failure;
+  }
+  return exit_code;
+}

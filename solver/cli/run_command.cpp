@@ -1,0 +1,67 @@
+#include "cli/run_command.hpp"
+
+#include <omp.h>
+
+#include <iostream>
+#include <memory>
+
+#include "case/toml_reader.hpp"
+#include "cli/exit_codes.hpp"
+#include "run/runner.hpp"
+
+namespace particula {
+
+namespace {
+struct RunArgs {
+  std::string case_path;
+  std::vector<std::string> sets;
+  std::string out = "out";
+  std::string restart;
+  int threads = 0;
+  double stop_after = -1.0;
+  bool quiet = false;
+};
+}  // namespace
+
+void add_run_command(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<RunArgs>();
+  auto* cmd = app.add_subcommand("run", "Run a case: snapshots (HDF5 + XDMF), time series (CSV + HDF5), checkpoints");
+  cmd->add_option("case", args->case_path, "Case file (TOML)");
+  cmd->add_option("--set", args->sets, "Override a case key, e.g. --set numerics.dx=0.005 (repeatable)");
+  cmd->add_option("--out", args->out, "Output folder")->capture_default_str();
+  cmd->add_option("--threads", args->threads, "OpenMP threads (0: the runtime's default)")->check(CLI::Range(0, 1024));
+  cmd->add_option("--restart", args->restart, "Continue the run whose output folder is DIR from its checkpoint");
+  cmd->add_option("--stop-after", args->stop_after, "Stop at this simulated time [s] (with a checkpoint)");
+  cmd->add_flag("--quiet", args->quiet, "No progress line");
+  cmd->callback([args, &exit_code]() {
+    if (args->threads > 0) omp_set_num_threads(args->threads);
+    RunOptions o;
+    o.case_path = args->case_path;
+    o.overrides = args->sets;
+    o.out = args->restart.empty() ? args->out : args->restart;
+    o.restart = !args->restart.empty();
+    o.progress = !args->quiet;
+    o.stop_after = args->stop_after;
+    if (!o.restart && o.case_path.empty()) {
+      std::cerr << "particula run: give a case file, or --restart DIR\n";
+      exit_code = exit_codes::usage;
+      return;
+    }
+    if (o.restart && (!o.case_path.empty() || !o.overrides.empty())) {
+      std::cerr << "particula run: --restart continues the run in DIR with its own case; give no case file or --set\n";
+      exit_code = exit_codes::usage;
+      return;
+    }
+    const RunSummary s = run_case(o);
+    std::cerr << (s.ok ? "finished: " : "stopped: ") << s.steps << " steps to t = " << s.time << " s in "
+              << s.wall_seconds << " s wall (" << s.fluid << " fluid, " << s.walls << " wall, " << s.body_particles
+              << " body particles); output in " << o.out.string() << "\n";
+    if (!s.ok) {
+      std::cerr << s.message << "\nthe last state is in " << (o.out / "snapshots/failed.h5").string()
+                << "; earlier snapshots and the checkpoint are kept\n";
+      exit_code = exit_codes::unstable;
+    }
+  });
+}
+
+}  // namespace particula

@@ -1,0 +1,93 @@
+#include "io/series.hpp"
+
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "io/atomic_file.hpp"
+#include "io/h5.hpp"
+
+namespace particula {
+
+Series::Series(const Simulation& sim) {
+  columns_ = {"time", "step", "dt", "kinetic_energy", "potential_energy"};
+  for (const auto& b : sim.state().bodies)
+    for (const char* c : {"x", "y", "theta", "vx", "vy", "omega", "fx", "fy", "contact_fx", "contact_fy", "torque"})
+      columns_.push_back(b.name + "." + c);
+  for (const auto& p : sim.config().probes)
+    for (const char* c : {"p", "vx", "vy", "wet"}) columns_.push_back(p.name + "." + c);
+}
+
+void Series::record(const Simulation& sim) {
+  const State& s = sim.state();
+  const Energy e = sim.energy();
+  std::vector<double> row{s.time, static_cast<double>(s.step), s.dt, e.kinetic, e.potential};
+  for (const auto& b : s.bodies) {
+    const Vec f = b.fluid_force + b.contact_force;
+    for (double v : {b.X.x(), b.X.y(), b.theta, b.V.x(), b.V.y(), b.omega, f.x(), f.y(), b.contact_force.x(),
+                     b.contact_force.y(), b.torque})
+      row.push_back(v);
+  }
+  for (const auto& p : sim.config().probes) {
+    const ProbeSample q = sim.sample(p.position);
+    for (double v : {q.p, q.v.x(), q.v.y(), q.wet ? 1.0 : 0.0}) row.push_back(v);
+  }
+  rows_.push_back(std::move(row));
+}
+
+void Series::truncate_after(double t) {
+  while (!rows_.empty() && rows_.back()[0] > t) rows_.pop_back();
+}
+
+void Series::write(const std::filesystem::path& dir) const {
+  std::ostringstream csv;
+  csv.precision(17);
+  for (std::size_t c = 0; c < columns_.size(); ++c) csv << (c ? "," : "") << columns_[c];
+  csv << '\n';
+  for (const auto& row : rows_) {
+    for (std::size_t c = 0; c < row.size(); ++c) csv << (c ? "," : "") << row[c];
+    csv << '\n';
+  }
+  write_text_atomically(dir / "series.csv", csv.str());
+
+  AtomicFile out(dir / "series.h5");
+  {
+    H5Writer h(out.temp_path());
+    std::string names;
+    for (const auto& c : columns_) names += (names.empty() ? "" : ",") + c;
+    h.attribute("columns", names);
+    for (std::size_t c = 0; c < columns_.size(); ++c) {
+      std::vector<double> col;
+      col.reserve(rows_.size());
+      for (const auto& row : rows_) col.push_back(row[c]);
+      h.write("/" + columns_[c], col);
+    }
+    h.close();
+  }
+  out.commit();
+}
+
+Series Series::read_csv(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error(file.string() + ": cannot open the series");
+  Series s;
+  std::string line;
+  std::getline(in, line);
+  {
+    std::istringstream header(line);
+    std::string c;
+    while (std::getline(header, c, ',')) s.columns_.push_back(c);
+  }
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    std::vector<double> row;
+    std::istringstream cells(line);
+    std::string c;
+    while (std::getline(cells, c, ',')) row.push_back(std::stod(c));
+    if (row.size() != s.columns_.size()) throw std::runtime_error(file.string() + ": ragged row");
+    s.rows_.push_back(std::move(row));
+  }
+  return s;
+}
+
+}  // namespace particula

@@ -1,0 +1,29 @@
+#pragma once
+// Tait equation of state, paper Eqs. (21)-(22): p = kappa ((rho/rho0)^gamma - 1),
+// kappa = rho0 c_s^2 / gamma.
+#include <cmath>
+
+namespace particula {
+
+// What happens to a negative pressure (tension). "allow" keeps it: the physics of a weakly
+// compressible liquid under tension, needed near free surfaces with the continuity equation.
+// "clamp" sets it to zero: a common guard against the tensile instability with density summation,
+// whose kernel deficit at a free surface reads as tension.
+enum class NegativePressure { allow, clamp };
+
+struct TaitEOS {
+  double rho0;   // reference density [kg/m^3]
+  double c_s;    // reference sound speed [m/s]
+  double gamma;  // exponent [-]
+  NegativePressure negative = NegativePressure::allow;
+
+  double kappa() const { return rho0 * c_s * c_s / gamma; }
+  double pressure(double rho) const {
+    const double p = kappa() * (std::pow(rho / rho0, gamma) - 1.0);
+    return (negative == NegativePressure::clamp && p < 0.0) ? 0.0 : p;
+  }
+  // Inverse of pressure() for p > -kappa.
+  double density(double p) const { return rho0 * std::pow(1.0 + p / kappa(), 1.0 / gamma); }
+};
+
+}  // namespace particula

@@ -1,0 +1,130 @@
+#include "scene/build_scene.hpp"
+
+#include <cmath>
+
+#include "case/toml_reader.hpp"
+#include "scene/geometry.hpp"
+
+namespace particula {
+
+namespace {
+
+int support_layers(const Models& M) { return static_cast<int>(std::ceil(M.support / M.dx - 1e-9)); }
+
+bool inside_any_solid(const Case& c, const Vec& x) {
+  for (const auto& b : c.bodies)
+    if (b.shape.contains(x)) return true;
+  for (const auto& w : c.walls)
+    if (w.shape.contains(x)) return true;
+  return false;
+}
+
+Domain auto_domain(const State& s, const Models& M, const Vec& gravity) {
+  Vec lo = Vec::Constant(1e300), hi = Vec::Constant(-1e300);
+  auto grow = [&](const std::vector<Vec>& xs) {
+    for (const auto& x : xs) { lo = lo.cwiseMin(x); hi = hi.cwiseMax(x); }
+  };
+  grow(s.fluid.x);
+  grow(s.walls.x);
+  grow(s.body_particles.x);
+  const Vec extent = hi - lo;
+  Domain d;
+  d.lo = lo - Vec::Constant(2.0 * M.support);
+  d.hi = hi + Vec::Constant(2.0 * M.support);
+  // Room for splashes against gravity: the whole extent again.
+  for (int k = 0; k < dim; ++k) {
+    if (gravity[k] < 0.0) d.hi[k] += extent[k];
+    if (gravity[k] > 0.0) d.lo[k] -= extent[k];
+  }
+  return d;
+}
+
+}  // namespace
+
+Scene build_scene(const Case& c_in, const Models& M) {
+  Case c = c_in;
+  const double dx = M.dx;
+  const int layers = support_layers(M);
+  for (auto& w : c.walls)
+    if (w.shape.kind == ShapeKind::tank) w.shape.thickness = (w.shape.layers > 0 ? w.shape.layers : layers) * dx;
+
+  Scene scene;
+  State& S = scene.state;
+
+  // Walls
+  for (const auto& w : c.walls) {
+    const Lattice l = fill_shape(w.shape, dx, layers);
+    const std::size_t first = S.walls.size();
+    S.walls.resize(first + l.x.size());
+    for (std::size_t k = 0; k < l.x.size(); ++k) {
+      const std::size_t i = first + k;
+      S.walls.x[i] = l.x[k];
+      S.walls.volume[i] = l.volume[k];
+      S.walls.rho[i] = M.eos.rho0;
+      if (w.motion == WallMotion::rotation) {
+        const Vec r = l.x[k] - w.centre;
+        S.walls.v[i] = cross_z(w.omega, r);
+        S.walls.a_wall[i] = -w.omega * w.omega * r;
+      }
+      S.walls.v_ghost[i] = S.walls.v[i];
+    }
+  }
+
+  // Bodies
+  for (const auto& b : c.bodies) {
+    const Lattice l = fill_shape(b.shape, dx, layers);
+    if (l.x.empty()) throw CaseError(c.source + ": body '" + b.name + "' is smaller than one particle (dx = " + std::to_string(dx) + ")");
+    const std::size_t first = S.body_particles.size();
+    S.body_particles.resize(first + l.x.size());
+    for (std::size_t k = 0; k < l.x.size(); ++k) {
+      const std::size_t i = first + k;
+      S.body_particles.x[i] = l.x[k];
+      S.body_particles.volume[i] = l.volume[k];
+      S.body_particles.m[i] = b.density * l.volume[k];
+      S.body_particles.rho[i] = M.eos.rho0;
+      S.body_particles.body[i] = static_cast<std::int32_t>(S.bodies.size());
+    }
+    const double angle = b.shape.kind == ShapeKind::rectangle ? b.shape.angle : 0.0;
+    S.bodies.push_back(make_rigid_body(b.name, S.body_particles, first, l.x.size(), angle, b.velocity,
+                                       b.angular_velocity, b.fixed));
+  }
+
+  // Fluid, less whatever lies inside a wall or a body
+  for (const auto& region : c.fluid_regions) {
+    const Lattice l = fill_shape(region.shape, dx, layers);
+    for (std::size_t k = 0; k < l.x.size(); ++k) {
+      const Vec& x = l.x[k];
+      if (inside_any_solid(c, x)) continue;
+      double p = 0.0;
+      if (region.init == FluidInit::hydrostatic) {
+        // p = rho0 |g| (surface - y) for gravity along -y; rho from the inverse Tait law
+        p = M.eos.rho0 * (-M.gravity.y()) * (region.surface - x.y());
+        if (x.y() > region.surface) p = 0.0;
+      }
+      const double rho = M.eos.density(p);
+      const std::size_t i = S.fluid.size();
+      S.fluid.resize(i + 1);
+      S.fluid.x[i] = x;
+      S.fluid.v[i] = region.velocity;
+      S.fluid.rho[i] = rho;
+      S.fluid.p[i] = p;
+      S.fluid.m[i] = rho * l.volume[k];
+    }
+  }
+  if (S.fluid.size() == 0) throw CaseError(c.source + ": no fluid particle is left after removing those inside walls and bodies");
+
+  scene.domain = c.domain ? *c.domain : auto_domain(S, M, M.gravity);
+  auto check_inside = [&](const std::vector<Vec>& xs, const char* set) {
+    for (std::size_t i = 0; i < xs.size(); ++i)
+      if (!scene.domain.contains(xs[i]))
+        throw CaseError(c.source + ": " + set + " particle " + std::to_string(i) + " at (" + std::to_string(xs[i].x()) +
+                        ", " + std::to_string(xs[i].y()) + ") lies outside [domain] lo/hi");
+  };
+  check_inside(S.fluid.x, "fluid");
+  check_inside(S.walls.x, "wall");
+  check_inside(S.body_particles.x, "body");
+  for (auto& x : S.fluid.x) x = scene.domain.wrap(x);
+  return scene;
+}
+
+}  // namespace particula

@@ -1,0 +1,336 @@
+#include "sim/evaluate.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace particula {
+
+namespace {
+
+// What a neighbour j contributes to a fluid particle's sums: its mass as seen by the fluid
+// (ghost mass rho V for solids), density, pressure, stress, own velocity and the velocity the
+// viscous terms see (the no-slip ghost velocity for solids).
+struct Side {
+  double m, rho, p;
+  const Mat& tau;
+  const Vec& v;
+  const Vec& v_visc;
+};
+
+// Acceleration of fluid particle i due to neighbour j (no gravity), Eqs. (16)-(17) with Monaghan's
+// artificial viscosity or Morris 1997. xij = x_i - x_j, r = |xij|.
+template <class K>
+inline Vec pair_acceleration(const K& W, const Models& M, const Side& i, const Side& j, const Vec& xij,
+                             double r) {
+  const Vec gw = grad_W(W, xij, r);
+  const double inv_rr = 1.0 / (i.rho * j.rho);
+  // (16): -sum m_j (p_i + p_j)/(rho_i rho_j) grad_i W
+  Vec a = -(j.m * (i.p + j.p) * inv_rr) * gw;
+  const double eta2 = 0.01 * M.h * M.h;
+  switch (M.numerics.viscosity) {
+    case ViscosityModel::full_stress:
+      // (17): sum m_j (tau_i + tau_j)/(rho_i rho_j) . grad_i W
+      a += (j.m * inv_rr) * ((i.tau + j.tau) * gw);
+      break;
+    case ViscosityModel::morris1997:
+      // Morris, Fox & Zhu 1997, Eq. (8) with equal viscosities
+      a += (j.m * 2.0 * M.mu * inv_rr * xij.dot(gw) / (r * r + eta2)) * (i.v_visc - j.v_visc);
+      break;
+    case ViscosityModel::none: break;
+  }
+  if (M.numerics.alpha > 0.0 || M.numerics.beta > 0.0) {
+    // Monaghan 1992: Pi_ij = (-alpha c mu_ij + beta mu_ij^2)/rho_bar for approaching pairs
+    const double vx = (i.v_visc - j.v_visc).dot(xij);
+    if (vx < 0.0) {
+      const double mu_ij = M.h * vx / (r * r + eta2);
+      const double rho_bar = 0.5 * (i.rho + j.rho);
+      const double Pi = (-M.numerics.alpha * M.eos.c_s * mu_ij + M.numerics.beta * mu_ij * mu_ij) / rho_bar;
+      a -= (j.m * Pi) * gw;
+    }
+  }
+  return a;
+}
+
+// Density rate of fluid particle i due to j: continuity sum m_j v_ij . grad W plus the
+// diffusion term of Molteni & Colagrossi 2009, delta h c_s sum 2 (rho_j - rho_i) x_ji.grad W / r^2 V_j.
+template <class K>
+inline double pair_density_rate(const K& W, const Models& M, const Side& i, const Side& j, const Vec& xij,
+                                double r) {
+  const Vec gw = grad_W(W, xij, r);
+  double d = j.m * (i.v - j.v).dot(gw);
+  const double delta = M.numerics.density_diffusion;
+  if (delta > 0.0) {
+    const double eta2 = 0.01 * M.h * M.h;
+    d += delta * M.h * M.eos.c_s * 2.0 * (j.rho - i.rho) * (-xij.dot(gw)) / (r * r + eta2) * (j.m / j.rho);
+  }
+  return d;
+}
+
+template <class K>
+void density_summation(const K& W, const Models& M, State& S, const Neighbours& N) {
+  auto& F = S.fluid;
+  const auto& Wl = S.walls;
+  const auto& B = S.body_particles;
+  const double R = M.support;
+  const std::int64_t n = static_cast<std::int64_t>(F.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    double rho = 0.0;
+    N.fluid.for_each_neighbour(F.x[i], R, [&](std::uint32_t j, const Vec&, double r) { rho += F.m[j] * W.W(r); });
+    N.walls.for_each_neighbour(F.x[i], R, [&](std::uint32_t j, const Vec&, double r) {
+      rho += Wl.rho[j] * Wl.volume[j] * W.W(r);
+    });
+    N.bodies.for_each_neighbour(F.x[i], R, [&](std::uint32_t j, const Vec&, double r) {
+      rho += B.rho[j] * B.volume[j] * W.W(r);
+    });
+    F.rho[i] = rho;
+  }
+}
+
+void equation_of_state(const Models& M, FluidParticles& F) {
+  const std::int64_t n = static_cast<std::int64_t>(F.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) F.p[i] = M.eos.pressure(F.rho[i]);
+}
+
+// Adami, Hu & Adams 2012, Eqs. (27)-(28): p_w = [sum_f p_f W + (g - a_w) . sum_f rho_f (x_w - x_f) W] / sum_f W,
+// and the no-slip ghost velocity v_g = 2 v_w - sum_f v_f W / sum_f W.
+template <class K>
+void extrapolate_ghosts(const K& W, const Models& M, const FluidParticles& F, const CellList& fluid_cells,
+                        SolidParticles& s, std::vector<double>& shepard) {
+  const double R = M.support;
+  const std::int64_t n = static_cast<std::int64_t>(s.size());
+  shepard.resize(s.size());
+  const double p_floor = M.eos.negative == NegativePressure::clamp ? 0.0 : -0.5 * M.eos.kappa();
+#pragma omp parallel for schedule(static)
+  for (std::int64_t k = 0; k < n; ++k) {
+    double sw = 0.0, sp = 0.0;
+    Vec srr = Vec::Zero(), sv = Vec::Zero();
+    fluid_cells.for_each_neighbour(s.x[k], R, [&](std::uint32_t j, const Vec& xkj, double r) {
+      const double w = W.W(r);
+      sw += w;
+      sp += F.p[j] * w;
+      srr += (F.rho[j] * w) * xkj;
+      sv += w * F.v[j];
+    });
+    shepard[k] = sw;
+    if (sw > 0.0) {
+      const double p = (sp + (M.gravity - s.a_wall[k]).dot(srr)) / sw;
+      s.p[k] = std::max(p, p_floor);
+      const Vec vbar = sv / sw;
+      s.v_ghost[k] = M.numerics.wall == WallCondition::no_slip ? Vec(2.0 * s.v[k] - vbar) : vbar;
+    } else {
+      s.p[k] = 0.0;
+      s.v_ghost[k] = s.v[k];
+    }
+    s.rho[k] = M.eos.density(s.p[k]);
+  }
+}
+
+// Eq. (18) with the sign that makes it the velocity gradient (sum_j V_j (x_j - x_i) (x) grad_i W = -I),
+// then tau = mu (grad v + grad v^T) = 2 mu D, the Newtonian stress (the paper's Eq. (13) carries a
+// factor 1/2 that would halve the viscosity; see docs/method.md).
+template <class K>
+void fluid_stress(const K& W, const Models& M, State& S, const Neighbours& N) {
+  auto& F = S.fluid;
+  const auto& Wl = S.walls;
+  const auto& B = S.body_particles;
+  const double R = M.support;
+  const std::int64_t n = static_cast<std::int64_t>(F.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    Mat G = Mat::Zero();
+    const Vec vi = F.v[i];
+    N.fluid.for_each_neighbour(F.x[i], R, [&](std::uint32_t j, const Vec& xij, double r) {
+      G += ((F.m[j] / F.rho[j]) * (vi - F.v[j])) * grad_W(W, xij, r).transpose();
+    });
+    N.walls.for_each_neighbour(F.x[i], R, [&](std::uint32_t j, const Vec& xij, double r) {
+      G += (Wl.volume[j] * (vi - Wl.v_ghost[j])) * grad_W(W, xij, r).transpose();
+    });
+    N.bodies.for_each_neighbour(F.x[i], R, [&](std::uint32_t j, const Vec& xij, double r) {
+      G += (B.volume[j] * (vi - B.v_ghost[j])) * grad_W(W, xij, r).transpose();
+    });
+    F.tau[i] = M.mu * (G + G.transpose());
+  }
+}
+
+// Solid stress: the Shepard average of the fluid stress around the solid particle.
+template <class K>
+void extrapolate_stress(const K& W, const Models& M, const FluidParticles& F, const CellList& fluid_cells,
+                        SolidParticles& s, const std::vector<double>& shepard) {
+  const double R = M.support;
+  const std::int64_t n = static_cast<std::int64_t>(s.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t k = 0; k < n; ++k) {
+    Mat t = Mat::Zero();
+    fluid_cells.for_each_neighbour(s.x[k], R, [&](std::uint32_t j, const Vec&, double r) { t += W.W(r) * F.tau[j]; });
+    s.tau[k] = shepard[k] > 0.0 ? Mat(t / shepard[k]) : Mat::Zero();
+  }
+}
+
+template <class K>
+void fluid_rates(const K& W, const Models& M, State& S, const Neighbours& N) {
+  auto& F = S.fluid;
+  const auto& Wl = S.walls;
+  const auto& B = S.body_particles;
+  const double R = M.support;
+  const bool continuity = M.numerics.density == DensityModel::continuity;
+  const std::int64_t n = static_cast<std::int64_t>(F.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    const Side si{F.m[i], F.rho[i], F.p[i], F.tau[i], F.v[i], F.v[i]};
+    Vec a = M.gravity;
+    double d = 0.0;
+    N.fluid.for_each_neighbour(F.x[i], R, [&](std::uint32_t j, const Vec& xij, double r) {
+      if (j == static_cast<std::uint32_t>(i)) return;
+      const Side sj{F.m[j], F.rho[j], F.p[j], F.tau[j], F.v[j], F.v[j]};
+      a += pair_acceleration(W, M, si, sj, xij, r);
+      if (continuity) d += pair_density_rate(W, M, si, sj, xij, r);
+    });
+    auto ghost = [&](const SolidParticles& s) {
+      return [&](std::uint32_t j, const Vec& xij, double r) {
+        const Side sj{s.rho[j] * s.volume[j], s.rho[j], s.p[j], s.tau[j], s.v[j], s.v_ghost[j]};
+        a += pair_acceleration(W, M, si, sj, xij, r);
+        if (continuity) d += pair_density_rate(W, M, si, sj, xij, r);
+      };
+    };
+    N.walls.for_each_neighbour(F.x[i], R, ghost(Wl));
+    N.bodies.for_each_neighbour(F.x[i], R, ghost(B));
+    F.a[i] = a;
+    F.drho[i] = continuity ? d : 0.0;
+  }
+}
+
+// Paper, section 5: a solid particle feels the fluid-force sums over real fluid neighbours only;
+// the pair term is the fluid's own, so the coupling is exactly action-reaction.
+template <class K>
+void body_particle_forces(const K& W, const Models& M, State& S, const Neighbours& N) {
+  const auto& F = S.fluid;
+  auto& B = S.body_particles;
+  const double R = M.support;
+  const std::int64_t n = static_cast<std::int64_t>(B.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t k = 0; k < n; ++k) {
+    const Side sk{B.rho[k] * B.volume[k], B.rho[k], B.p[k], B.tau[k], B.v[k], B.v_ghost[k]};
+    Vec f = Vec::Zero();
+    N.fluid.for_each_neighbour(B.x[k], R, [&](std::uint32_t j, const Vec& xkj, double r) {
+      const Side sj{F.m[j], F.rho[j], F.p[j], F.tau[j], F.v[j], F.v[j]};
+      const Vec xjk = -xkj;
+      f -= F.m[j] * pair_acceleration(W, M, sj, sk, xjk, r);
+    });
+    B.force[k] = f;
+  }
+}
+
+// Normal spring-dashpot with Coulomb friction between a body particle and any solid particle of
+// a wall or another body closer than dx (the particles' surfaces touch at dx).
+void contact_forces(const Models& M, State& S, const Neighbours& N, std::vector<Vec>& contact) {
+  auto& B = S.body_particles;
+  const auto& Wl = S.walls;
+  const double d0 = M.dx;
+  const double e = M.contact.restitution;
+  const double zeta = -std::log(e) / std::sqrt(std::numbers::pi * std::numbers::pi + std::log(e) * std::log(e));
+  const double mu_f = M.contact.friction;
+  contact.assign(B.size(), Vec::Zero());
+  if (B.size() == 0) return;
+  const std::int64_t n = static_cast<std::int64_t>(B.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t k = 0; k < n; ++k) {
+    Vec fc = Vec::Zero();
+    const double k_n = contact_stiffness(M, B.m[k]);
+    auto touch = [&](const Vec& xkj, double r, const Vec& vrel, double m_eff) {
+      if (r <= 0.0 || r >= d0) return;
+      const Vec nrm = xkj / r;
+      const double c = 2.0 * zeta * std::sqrt(k_n * m_eff);
+      const double vn = vrel.dot(nrm);
+      const double fn = std::max(0.0, k_n * (d0 - r) - c * vn);
+      const Vec vt = vrel - vn * nrm;
+      const double vt_norm = vt.norm();
+      Vec f = fn * nrm;
+      if (vt_norm > 0.0) f -= std::min(mu_f * fn, c * vt_norm) / vt_norm * vt;
+      fc += f;
+    };
+    N.walls.for_each_neighbour(B.x[k], d0, [&](std::uint32_t j, const Vec& xkj, double r) {
+      touch(xkj, r, B.v[k] - Wl.v[j], B.m[k]);
+    });
+    N.bodies.for_each_neighbour(B.x[k], d0, [&](std::uint32_t j, const Vec& xkj, double r) {
+      if (B.body[j] == B.body[k]) return;
+      touch(xkj, r, B.v[k] - B.v[j], B.m[k] * B.m[j] / (B.m[k] + B.m[j]));
+    });
+    contact[k] = fc;
+  }
+}
+
+template <class K>
+void evaluate_with(const K& W, const Models& M, State& S, Neighbours& N, Scratch& X) {
+  if (M.numerics.density == DensityModel::summation) density_summation(W, M, S, N);
+  equation_of_state(M, S.fluid);
+  extrapolate_ghosts(W, M, S.fluid, N.fluid, S.walls, X.shepard_walls);
+  extrapolate_ghosts(W, M, S.fluid, N.fluid, S.body_particles, X.shepard_bodies);
+  if (M.numerics.viscosity == ViscosityModel::full_stress) {
+    fluid_stress(W, M, S, N);
+    extrapolate_stress(W, M, S.fluid, N.fluid, S.walls, X.shepard_walls);
+    extrapolate_stress(W, M, S.fluid, N.fluid, S.body_particles, X.shepard_bodies);
+  }
+  fluid_rates(W, M, S, N);
+  body_particle_forces(W, M, S, N);
+  contact_forces(M, S, N, X.contact);
+  for (auto& b : S.bodies) {
+    gather_body_load(b, S.body_particles, X.contact);
+    if (b.fixed) {
+      b.A = Vec::Zero();
+      b.alpha = 0.0;
+    } else {
+      b.A = M.gravity + (b.fluid_force + b.contact_force) / b.mass;
+      b.alpha = b.torque / b.inertia;
+    }
+  }
+}
+
+}  // namespace
+
+double contact_stiffness(const Models& M, double particle_mass) {
+  if (M.contact.stiffness > 0.0) return M.contact.stiffness;
+  return 0.1 * particle_mass * (M.eos.c_s / M.h) * (M.eos.c_s / M.h);
+}
+
+void build_neighbours(const Models& M, const Domain& D, const State& S, Neighbours& N) {
+  N.fluid.build(D, M.support, S.fluid.x);
+  N.walls.build(D, M.support, S.walls.x);
+  N.bodies.build(D, M.support, S.body_particles.x);
+}
+
+void evaluate(const Models& M, const Domain& D, State& S, Neighbours& N, Scratch& X) {
+  build_neighbours(M, D, S, N);
+  std::visit([&](const auto& W) { evaluate_with(W, M, S, N, X); }, M.kernel);
+}
+
+double stable_time_step(const Models& M, const State& S) {
+  const auto& F = S.fluid;
+  double v2 = 0.0, a2 = 0.0;
+  const std::int64_t n = static_cast<std::int64_t>(F.size());
+#pragma omp parallel for schedule(static) reduction(max : v2, a2)
+  for (std::int64_t i = 0; i < n; ++i) {
+    v2 = std::max(v2, F.v[i].squaredNorm());
+    a2 = std::max(a2, F.a[i].squaredNorm());
+  }
+  for (const auto& b : S.bodies) {
+    v2 = std::max(v2, b.V.squaredNorm());
+    a2 = std::max(a2, b.A.squaredNorm());
+  }
+  const auto& num = M.numerics;
+  double dt = num.dt_max;
+  dt = std::min(dt, num.cfl * M.h / (M.eos.c_s + std::sqrt(v2)));
+  const double nu = M.mu / M.eos.rho0;
+  if (nu > 0.0 && num.viscosity != ViscosityModel::none) dt = std::min(dt, num.cfl_viscous * M.h * M.h / nu);
+  if (a2 > 0.0) dt = std::min(dt, num.cfl_force * std::sqrt(M.h / std::sqrt(a2)));
+  if (!S.bodies.empty() && M.contact.stiffness > 0.0) {
+    double m_min = 1e300;
+    for (double m : S.body_particles.m) m_min = std::min(m_min, m);
+    dt = std::min(dt, 0.2 * std::sqrt(m_min / M.contact.stiffness));
+  }
+  return dt;
+}
+
+}  // namespace particula

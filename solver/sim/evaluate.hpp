@@ -1,0 +1,37 @@
+#pragma once
+// One evaluation of the right-hand side: from the positions, velocities and densities in the
+// state, compute densities (summation), pressures, ghost states of walls and bodies, stresses,
+// fluid accelerations and density rates, body-particle forces, contact forces, and the bodies'
+// accelerations. Every loop is a gather over one particle's neighbours, so the result does not
+// depend on the thread count.
+#include <cstdint>
+#include <vector>
+
+#include "core/domain.hpp"
+#include "neighbours/cell_list.hpp"
+#include "sim/models.hpp"
+#include "sim/state.hpp"
+
+namespace particula {
+
+struct Neighbours {
+  CellList fluid, walls, bodies;
+};
+
+struct Scratch {
+  std::vector<Vec> contact;    // contact force per body particle [N/m]
+  std::vector<double> shepard_walls, shepard_bodies;  // sum of W over fluid neighbours
+};
+
+void build_neighbours(const Models& models, const Domain& domain, const State& state, Neighbours& n);
+
+void evaluate(const Models& models, const Domain& domain, State& state, Neighbours& n, Scratch& scratch);
+
+// The largest step the CFL, viscous, force and contact limits allow.
+double stable_time_step(const Models& models, const State& state);
+
+// The contact stiffness per particle pair: the case's value, or 0.1 m (c_s/h)^2, which makes the
+// contact oscillation of one particle slower than the acoustic time step by a factor ~3/CFL.
+double contact_stiffness(const Models& models, double particle_mass);
+
+}  // namespace particula

@@ -1,0 +1,124 @@
+#include "sim/simulation.hpp"
+
+#include <algorithm>
+
+#include "scene/build_scene.hpp"
+#include "sim/stability.hpp"
+
+namespace particula {
+
+Simulation::Simulation(const Case& c) : case_(c), models_(make_models(c)) {
+  Scene scene = build_scene(case_, models_);
+  domain_ = scene.domain;
+  state_ = std::move(scene.state);
+  initialise();
+}
+
+Simulation::Simulation(const Case& c, State saved) : case_(c), models_(make_models(c)) {
+  Scene scene = build_scene(case_, models_);
+  domain_ = scene.domain;
+  state_ = std::move(saved);
+  build_neighbours(models_, domain_, state_, neighbours_);
+}
+
+void Simulation::initialise() {
+  // Two evaluations: the first sets the ghost densities that density summation reads.
+  evaluate(models_, domain_, state_, neighbours_, scratch_);
+  evaluate(models_, domain_, state_, neighbours_, scratch_);
+  for (auto& b : state_.bodies) place_body_particles(b, state_.body_particles);
+  state_.dt = stable_time_step(models_, state_);
+  check_stability(models_, domain_, state_);
+}
+
+void Simulation::update_case(const Case& c) {
+  case_ = c;
+  models_ = make_models(c);
+  state_.dt = stable_time_step(models_, state_);
+}
+
+void Simulation::step(double dt_limit) {
+  const double dt = std::min(state_.dt, dt_limit);
+  const double half = 0.5 * dt;
+  auto& F = state_.fluid;
+  const bool continuity = models_.numerics.density == DensityModel::continuity;
+  const std::int64_t n = static_cast<std::int64_t>(F.size());
+  rho_half_.resize(F.size());
+
+  // kick (half) and drift
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    F.v[i] += half * F.a[i];
+    F.x[i] = domain_.wrap(F.x[i] + dt * F.v[i]);
+    if (continuity) {
+      rho_half_[i] = F.rho[i] + half * F.drho[i];
+      F.rho[i] = rho_half_[i] + half * F.drho[i];  // predicted rho^{n+1} for the evaluation
+    }
+  }
+  for (auto& b : state_.bodies) {
+    if (b.fixed) continue;
+    b.V += half * b.A;
+    b.omega += half * b.alpha;
+    b.X += dt * b.V;
+    b.theta += dt * b.omega;
+    place_body_particles(b, state_.body_particles);
+  }
+  state_.time += dt;
+
+  evaluate(models_, domain_, state_, neighbours_, scratch_);
+
+  // kick (half)
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    F.v[i] += half * F.a[i];
+    if (continuity) F.rho[i] = rho_half_[i] + half * F.drho[i];
+  }
+  for (auto& b : state_.bodies) {
+    if (b.fixed) continue;
+    b.V += half * b.A;
+    b.omega += half * b.alpha;
+    place_body_particles(b, state_.body_particles);
+  }
+  ++state_.step;
+  state_.dt = stable_time_step(models_, state_);
+  check_stability(models_, domain_, state_);
+}
+
+Energy Simulation::energy() const {
+  Energy e;
+  const auto& F = state_.fluid;
+  const Vec& g = models_.gravity;
+  for (std::size_t i = 0; i < F.size(); ++i) {
+    e.kinetic += 0.5 * F.m[i] * F.v[i].squaredNorm();
+    e.potential -= F.m[i] * g.dot(F.x[i]);
+  }
+  for (const auto& b : state_.bodies) {
+    e.kinetic += 0.5 * b.mass * b.V.squaredNorm() + 0.5 * b.inertia * b.omega * b.omega;
+    e.potential -= b.mass * g.dot(b.X);
+  }
+  return e;
+}
+
+ProbeSample Simulation::sample(const Vec& x) const {
+  // Shepard interpolation over fluid neighbours: p = sum p_j W V_j / sum W V_j.
+  ProbeSample s;
+  const auto& F = state_.fluid;
+  double sw = 0.0;
+  std::visit(
+      [&](const auto& W) {
+        neighbours_.fluid.for_each_neighbour(domain_.wrap(x), models_.support, [&](std::uint32_t j, const Vec&, double r) {
+          const double w = W.W(r) * F.m[j] / F.rho[j];
+          sw += w;
+          s.p += w * F.p[j];
+          s.v += w * F.v[j];
+        });
+      },
+      models_.kernel);
+  if (sw > 0.0) {
+    s.p /= sw;
+    s.v /= sw;
+    s.wet = true;
+  }
+  return s;
+}
+
+}  // namespace particula

@@ -1,0 +1,58 @@
+#pragma once
+// A simulation: the state, the models it is advanced with and the box, passed around as a value.
+// step() advances by one kick-drift-kick step (velocity Verlet; for rigid bodies this is Newmark
+// with beta = 0, gamma = 1/2). See docs/method.md for the scheme.
+#include <vector>
+
+#include "case/case.hpp"
+#include "sim/evaluate.hpp"
+#include "sim/models.hpp"
+#include "sim/state.hpp"
+
+namespace particula {
+
+struct ProbeSample {
+  double p = 0.0;
+  Vec v = Vec::Zero();
+  bool wet = false;  // a fluid particle lies within the support
+};
+
+struct Energy {
+  double kinetic = 0.0;    // fluid + bodies [J/m]
+  double potential = 0.0;  // -m g.x, fluid + bodies [J/m]
+};
+
+class Simulation {
+ public:
+  explicit Simulation(const Case& c);
+  // Restores a saved state (checkpoint) for the same case.
+  Simulation(const Case& c, State saved);
+
+  // One step of at most dt_limit (to land on output times); checks stability afterwards.
+  void step(double dt_limit = 1e300);
+
+  // Parameter changes between steps (the live viewer, studies): models are rebuilt from the case.
+  void update_case(const Case& c);
+
+  const Case& config() const { return case_; }
+  const Models& models() const { return models_; }
+  const Domain& domain() const { return domain_; }
+  const State& state() const { return state_; }
+  State& mutable_state() { return state_; }
+
+  Energy energy() const;
+  ProbeSample sample(const Vec& x) const;
+
+ private:
+  void initialise();
+
+  Case case_;
+  Models models_;
+  Domain domain_;
+  State state_;
+  Neighbours neighbours_;
+  Scratch scratch_;
+  std::vector<double> rho_half_;
+};
+
+}  // namespace particula

@@ -1,0 +1,26 @@
+#pragma once
+// Checks after every step: a run that goes unstable stops with the check, step, time, particle
+// index and set named.
+#include <stdexcept>
+#include <string>
+
+#include "core/domain.hpp"
+#include "sim/models.hpp"
+#include "sim/state.hpp"
+
+namespace particula {
+
+struct UnstableRun : std::runtime_error {
+  std::string check, set;
+  std::uint64_t step = 0;
+  double time = 0.0;
+  std::size_t particle = 0;
+  UnstableRun(std::string check, std::string set, std::uint64_t step, double time, std::size_t particle,
+              const std::string& detail);
+};
+
+// Throws UnstableRun for NaN/Inf, density outside [rho0/r, rho0 r], a particle outside the box,
+// or a time step below the floor. Reports the lowest failing particle index.
+void check_stability(const Models& models, const Domain& domain, const State& state);
+
+}  // namespace particula
