@@ -25,6 +25,8 @@ struct RigidBody {
   Vec fluid_force = Vec::Zero();    // from the fluid, (10) [N/m]
   Vec contact_force = Vec::Zero();  // from walls and other bodies [N/m]
   double torque = 0.0;              // fluid + contact torque about X, (11) [N]
+  Vec external_force = Vec::Zero(); // applied load (a user dragging the body, a test) [N/m]
+  double external_torque = 0.0;     // [N]
   std::size_t first = 0, count = 0; // its particles in BodyParticles
 };
 

@@ -74,7 +74,8 @@ void write_checkpoint(const std::filesystem::path& path, const State& s, const C
       const double v[] = {b.mass, b.inertia, b.fixed ? 1.0 : 0.0, b.X.x(), b.X.y(), b.V.x(), b.V.y(),
                           b.A.x(), b.A.y(), b.theta, b.omega, b.alpha, b.fluid_force.x(), b.fluid_force.y(),
                           b.contact_force.x(), b.contact_force.y(), b.torque,
-                          static_cast<double>(b.first), static_cast<double>(b.count)};
+                          static_cast<double>(b.first), static_cast<double>(b.count),
+                          b.external_force.x(), b.external_force.y(), b.external_torque};
       scalars.insert(scalars.end(), std::begin(v), std::end(v));
     }
     h.write("rigid/state", scalars);
@@ -123,7 +124,7 @@ State read_checkpoint(const std::filesystem::path& path, CheckpointMeta& meta) {
   s.body_particles.force = h.vecs("body/force");
   const auto scalars = h.doubles("rigid/state");
   const std::string names = h.text_attribute("body_names");
-  constexpr std::size_t per = 19;
+  constexpr std::size_t per = 22;
   if (scalars.size() % per != 0) throw std::runtime_error(path.string() + ": corrupt rigid/state");
   std::size_t start = 0;
   for (std::size_t k = 0; k < scalars.size() / per; ++k) {
@@ -137,6 +138,7 @@ State read_checkpoint(const std::filesystem::path& path, CheckpointMeta& meta) {
     b.theta = v[9]; b.omega = v[10]; b.alpha = v[11];
     b.fluid_force = Vec(v[12], v[13]); b.contact_force = Vec(v[14], v[15]); b.torque = v[16];
     b.first = static_cast<std::size_t>(v[17]); b.count = static_cast<std::size_t>(v[18]);
+    b.external_force = Vec(v[19], v[20]); b.external_torque = v[21];
     s.bodies.push_back(b);
   }
   return s;

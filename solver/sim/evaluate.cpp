@@ -128,8 +128,8 @@ void extrapolate_ghosts(const K& W, const Models& M, const FluidParticles& F, co
   }
 }
 
-// Eq. (18) with the sign that makes it the velocity gradient (sum_j V_j (x_j - x_i) (x) grad_i W = -I),
-// then tau = mu (grad v + grad v^T) = 2 mu D, the Newtonian stress (the paper's Eq. (13) carries a
+// Eq. (18), grad v_i = sum_j V_j (v_j - v_i) (x) grad_i W (exact for linear fields on a full
+// support, since sum_j V_j (x_j - x_i) (x) grad_i W = I), then tau = mu (grad v + grad v^T) = 2 mu D, the Newtonian stress (the paper's Eq. (13) carries a
 // factor 1/2 that would halve the viscosity; see docs/method.md).
 template <class K>
 void fluid_stress(const K& W, const Models& M, State& S, const Neighbours& N) {
@@ -143,13 +143,13 @@ void fluid_stress(const K& W, const Models& M, State& S, const Neighbours& N) {
     Mat G = Mat::Zero();
     const Vec vi = F.v[i];
     N.fluid.for_each_neighbour(F.x[i], R, [&](std::uint32_t j, const Vec& xij, double r) {
-      G += ((F.m[j] / F.rho[j]) * (vi - F.v[j])) * grad_W(W, xij, r).transpose();
+      G += ((F.m[j] / F.rho[j]) * (F.v[j] - vi)) * grad_W(W, xij, r).transpose();
     });
     N.walls.for_each_neighbour(F.x[i], R, [&](std::uint32_t j, const Vec& xij, double r) {
-      G += (Wl.volume[j] * (vi - Wl.v_ghost[j])) * grad_W(W, xij, r).transpose();
+      G += (Wl.volume[j] * (Wl.v_ghost[j] - vi)) * grad_W(W, xij, r).transpose();
     });
     N.bodies.for_each_neighbour(F.x[i], R, [&](std::uint32_t j, const Vec& xij, double r) {
-      G += (B.volume[j] * (vi - B.v_ghost[j])) * grad_W(W, xij, r).transpose();
+      G += (B.volume[j] * (B.v_ghost[j] - vi)) * grad_W(W, xij, r).transpose();
     });
     F.tau[i] = M.mu * (G + G.transpose());
   }
@@ -282,8 +282,8 @@ void evaluate_with(const K& W, const Models& M, State& S, Neighbours& N, Scratch
       b.A = Vec::Zero();
       b.alpha = 0.0;
     } else {
-      b.A = M.gravity + (b.fluid_force + b.contact_force) / b.mass;
-      b.alpha = b.torque / b.inertia;
+      b.A = M.gravity + (b.fluid_force + b.contact_force + b.external_force) / b.mass;
+      b.alpha = (b.torque + b.external_torque) / b.inertia;
     }
   }
 }

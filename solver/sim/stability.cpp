@@ -29,11 +29,15 @@ void check_stability(const Models& M, const Domain& D, const State& S) {
   const auto& F = S.fluid;
   const std::int64_t n = static_cast<std::int64_t>(F.size());
   std::int64_t bad = n;
+  const bool summation = M.numerics.density == DensityModel::summation;
 #pragma omp parallel for schedule(static) reduction(min : bad)
   for (std::int64_t i = 0; i < n; ++i) {
     const double ratio = F.rho[i] / M.eos.rho0;
+    // With summation the kernel deficit at a free surface lowers the density by design, so only
+    // the upper bound is a sign of trouble there.
+    const bool low_ok = summation || ratio > 1.0 / M.density_ratio_max;
     const bool ok = finite(F.x[i]) && finite(F.v[i]) && std::isfinite(F.rho[i]) && D.contains(F.x[i]) &&
-                    ratio < M.density_ratio_max && ratio > 1.0 / M.density_ratio_max;
+                    ratio < M.density_ratio_max && low_ok;
     if (!ok && i < bad) bad = i;
   }
   if (bad < n) {

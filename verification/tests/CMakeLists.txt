@@ -1,0 +1,18 @@
+# Unit tests (Boost.Test), one executable per topic, each registered with ctest under label `unit`.
+set(PARTICULA_UNIT_TESTS
+  test_kernels
+  test_neighbours
+  test_equation_of_state
+  test_conservation
+  test_rigid_body
+  test_determinism
+  test_case_errors
+)
+foreach(t ${PARTICULA_UNIT_TESTS})
+  add_executable(${t} ${t}.cpp)
+  target_link_libraries(${t} PRIVATE particula_solver Boost::unit_test_framework)
+  target_compile_definitions(${t} PRIVATE BOOST_TEST_DYN_LINK
+    PARTICULA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  add_test(NAME unit.${t} COMMAND ${t})
+  set_tests_properties(unit.${t} PROPERTIES LABELS unit)
+endforeach()

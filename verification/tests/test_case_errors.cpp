@@ -1,0 +1,90 @@
+// Bad case files give a CaseError that names the file, the line, the key and what is accepted.
+#define BOOST_TEST_MODULE case_errors
+#include <boost/test/unit_test.hpp>
+
+#include "case/case_parser.hpp"
+#include "test_support.hpp"
+
+using namespace particula;
+
+namespace {
+std::string error_of(const std::string& text, const std::vector<std::string>& overrides = {}) {
+  try {
+    parse_case(text, "bad.toml", overrides);
+  } catch (const CaseError& e) {
+    return e.what();
+  }
+  return "";
+}
+bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+std::string replace(std::string s, const std::string& from, const std::string& to) {
+  const auto at = s.find(from);
+  BOOST_REQUIRE(at != std::string::npos);
+  return s.replace(at, from.size(), to);
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(the_good_scene_parses) {
+  const Case c = parse_case(test::small_scene(), "good.toml");
+  BOOST_TEST(c.numerics.dx == 0.05);
+  BOOST_TEST(c.bodies.size() == 1u);
+  BOOST_TEST(contains(c.resolved_toml, "kernel"));  // defaults are filled in
+}
+
+BOOST_AUTO_TEST_CASE(malformed_toml) {
+  const std::string e = error_of("[fluid\nrho0 = 1000\n");
+  BOOST_TEST(contains(e, "malformed TOML in bad.toml"), e);
+  BOOST_TEST(contains(e, "1"), e);  // the line
+}
+
+BOOST_AUTO_TEST_CASE(unknown_key) {
+  const std::string text = replace(test::small_scene(), "mu = 1.0e-3", "mu = 1.0e-3\nviscosity = 2.0");
+  const std::string e = error_of(text);
+  BOOST_TEST(contains(e, "bad.toml:8"), e);
+  BOOST_TEST(contains(e, "fluid.viscosity"), e);
+  BOOST_TEST(contains(e, "unknown key"), e);
+}
+
+BOOST_AUTO_TEST_CASE(negative_density) {
+  const std::string text = replace(test::small_scene(), "rho0 = 1000.0", "rho0 = -1000.0");
+  const std::string e = error_of(text);
+  BOOST_TEST(contains(e, "bad.toml:5"), e);
+  BOOST_TEST(contains(e, "fluid.rho0"), e);
+  BOOST_TEST(contains(e, "(0, inf)"), e);
+}
+
+BOOST_AUTO_TEST_CASE(negative_body_density) {
+  const std::string e = error_of(replace(test::small_scene(), "density = 2000.0", "density = -3.0"));
+  BOOST_TEST(contains(e, "body.0.density"), e);
+}
+
+BOOST_AUTO_TEST_CASE(wrong_type) {
+  const std::string e = error_of(replace(test::small_scene(), "dx = 0.05", "dx = \"fine\""));
+  BOOST_TEST(contains(e, "numerics.dx"), e);
+  BOOST_TEST(contains(e, "expected a number"), e);
+}
+
+BOOST_AUTO_TEST_CASE(unknown_model_name) {
+  const std::string e = error_of(test::small_scene("kernel = \"gaussian\"\n"));
+  BOOST_TEST(contains(e, "numerics.kernel"), e);
+  BOOST_TEST(contains(e, "wendland_c2"), e);  // the accepted names are listed
+}
+
+BOOST_AUTO_TEST_CASE(missing_required_key) {
+  const std::string e = error_of(replace(test::small_scene(), "sound_speed = 20.0", ""));
+  BOOST_TEST(contains(e, "fluid.sound_speed"), e);
+  BOOST_TEST(contains(e, "missing"), e);
+}
+
+BOOST_AUTO_TEST_CASE(overrides_apply_and_are_validated) {
+  const Case c = parse_case(test::small_scene(), "good.toml", {"numerics.dx=0.025", "body.0.density=500",
+                                                               "numerics.kernel=quintic_spline"});
+  BOOST_TEST(c.numerics.dx == 0.025);
+  BOOST_TEST(c.bodies[0].density == 500.0);
+  BOOST_TEST(c.numerics.kernel == "quintic_spline");
+  const std::string e = error_of(test::small_scene(), {"numerics.h_over_dx=7"});
+  BOOST_TEST(contains(e, "--set numerics.h_over_dx"), e);
+  BOOST_TEST(contains(e, "[0.9, 3]"), e);
+  BOOST_TEST(contains(error_of(test::small_scene(), {"body.3.density=1"}), "out of range"));
+  BOOST_TEST(contains(error_of(test::small_scene(), {"nonsense"}), "key=value"));
+}
