@@ -23,9 +23,22 @@ target_include_directories(particula_solver PUBLIC
 target_link_libraries(particula_solver PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX ${HDF5_C_LIBRARIES})
 target_compile_definitions(particula_solver PUBLIC ${HDF5_DEFINITIONS})
 
+# The live viewer (particula serve): Boost.Beast server, live controller, page in serve/web.
+add_library(particula_serve STATIC
+  serve/messages.cpp
+  serve/frame.cpp
+  serve/http_rules.cpp
+  serve/log.cpp
+  serve/live_controller.cpp
+  serve/server.cpp
+)
+target_link_libraries(particula_serve PUBLIC particula_solver Boost::headers Threads::Threads)
+target_compile_definitions(particula_serve PUBLIC PARTICULA_WEB_DIR="${CMAKE_CURRENT_SOURCE_DIR}/serve/web")
+
 add_executable(particula
   cli/main.cpp
   cli/run_command.cpp
+  cli/serve_command.cpp
 )
 target_include_directories(particula PRIVATE ${CLI11_INCLUDE_DIR})
-target_link_libraries(particula PRIVATE particula_solver)
+target_link_libraries(particula PRIVATE particula_solver particula_verify particula_serve)

@@ -79,7 +79,8 @@ struct Numerics {
   double h_over_dx = 1.3;
   std::string kernel = "wendland_c2";
   DensityModel density = DensityModel::continuity;
-  double density_diffusion = 0.1;  // delta of Molteni & Colagrossi 2009
+  double density_diffusion = 0.1;  // delta of the diffusion term
+  DensityDiffusion diffusion = DensityDiffusion::antuono2010;
   ViscosityModel viscosity = ViscosityModel::full_stress;
   double alpha = 0.0, beta = 0.0;  // Monaghan 1992 artificial viscosity
   WallCondition wall = WallCondition::no_slip;

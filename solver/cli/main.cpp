@@ -6,6 +6,8 @@
 #include "case/toml_reader.hpp"
 #include "cli/exit_codes.hpp"
 #include "cli/run_command.hpp"
+#include "cli/serve_command.hpp"
+#include "verify/verify_command.hpp"
 #include "version.hpp"
 
 int main(int argc, char** argv) {
@@ -15,6 +17,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   int exit_code = exit_codes::ok;
   add_run_command(app, exit_code);
+  add_serve_command(app, exit_code);
+  add_verify_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -19,12 +19,13 @@ struct FluidParticles {
   std::vector<double> drho;  // density rate from the last evaluation [kg/m^3/s]
   std::vector<double> p;     // pressure [Pa]
   std::vector<Mat> tau;      // viscous stress (full-stress model only) [Pa]
+  std::vector<Vec> grad_rho; // renormalised density gradient (Antuono et al. 2010 diffusion) [kg/m^4]
 
   std::size_t size() const { return x.size(); }
   void resize(std::size_t n) {
     x.resize(n, Vec::Zero()); v.resize(n, Vec::Zero()); a.resize(n, Vec::Zero());
     m.resize(n, 0.0); rho.resize(n, 0.0); drho.resize(n, 0.0); p.resize(n, 0.0);
-    tau.resize(n, Mat::Zero());
+    tau.resize(n, Mat::Zero()); grad_rho.resize(n, Vec::Zero());
   }
 };
 

@@ -1,5 +1,6 @@
 #include "io/series.hpp"
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -10,7 +11,7 @@
 namespace particula {
 
 Series::Series(const Simulation& sim) {
-  columns_ = {"time", "step", "dt", "kinetic_energy", "potential_energy"};
+  columns_ = {"time", "step", "dt", "kinetic_energy", "potential_energy", "max_speed"};
   for (const auto& b : sim.state().bodies)
     for (const char* c : {"x", "y", "theta", "vx", "vy", "omega", "fx", "fy", "contact_fx", "contact_fy", "torque"})
       columns_.push_back(b.name + "." + c);
@@ -21,7 +22,9 @@ Series::Series(const Simulation& sim) {
 void Series::record(const Simulation& sim) {
   const State& s = sim.state();
   const Energy e = sim.energy();
-  std::vector<double> row{s.time, static_cast<double>(s.step), s.dt, e.kinetic, e.potential};
+  double v2 = 0.0;
+  for (const auto& v : s.fluid.v) v2 = std::max(v2, v.squaredNorm());
+  std::vector<double> row{s.time, static_cast<double>(s.step), s.dt, e.kinetic, e.potential, std::sqrt(v2)};
   for (const auto& b : s.bodies) {
     const Vec f = b.fluid_force + b.contact_force;
     for (double v : {b.X.x(), b.X.y(), b.theta, b.V.x(), b.V.y(), b.omega, f.x(), f.y(), b.contact_force.x(),

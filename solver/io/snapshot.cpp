@@ -22,6 +22,7 @@ SnapshotEntry write_snapshot(const std::filesystem::path& dir, const std::string
     h.write("fluid/v", s.fluid.v);
     h.write("fluid/rho", s.fluid.rho);
     h.write("fluid/p", s.fluid.p);
+    h.write("fluid/m", s.fluid.m);
     h.group("wall");
     h.write("wall/x", s.walls.x);
     h.write("wall/v", s.walls.v);

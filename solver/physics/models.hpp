@@ -8,6 +8,10 @@ namespace particula {
 // Density: Eq. (20) summation, or the continuity equation with the density-diffusion term of
 // Molteni & Colagrossi 2009 (coefficient delta).
 enum class DensityModel { summation, continuity };
+// Density diffusion for the continuity equation: Antuono et al. 2010 (delta-SPH, with the
+// renormalised density gradient, consistent for a hydrostatic field up to a free surface) or
+// Molteni & Colagrossi 2009 (no gradient correction: a spurious flux at free surfaces).
+enum class DensityDiffusion { antuono2010, molteni2009 };
 // Physical viscosity: the paper's divergence of the full stress tensor, Eqs. (17)-(18) with
 // tau = mu (grad v + grad v^T); Morris, Fox & Zhu 1997 Laplacian form; or none.
 enum class ViscosityModel { full_stress, morris1997, none };
@@ -20,6 +24,8 @@ struct NamedValue { std::string_view name; E value; };
 
 inline constexpr std::array<NamedValue<DensityModel>, 2> density_model_names{{
     {"summation", DensityModel::summation}, {"continuity", DensityModel::continuity}}};
+inline constexpr std::array<NamedValue<DensityDiffusion>, 2> density_diffusion_names{{
+    {"antuono2010", DensityDiffusion::antuono2010}, {"molteni2009", DensityDiffusion::molteni2009}}};
 inline constexpr std::array<NamedValue<ViscosityModel>, 3> viscosity_model_names{{
     {"full_stress", ViscosityModel::full_stress}, {"morris1997", ViscosityModel::morris1997},
     {"none", ViscosityModel::none}}};

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include <Eigen/LU>
+
 namespace particula {
 
 namespace {
@@ -52,19 +54,52 @@ inline Vec pair_acceleration(const K& W, const Models& M, const Side& i, const S
   return a;
 }
 
-// Density rate of fluid particle i due to j: continuity sum m_j v_ij . grad W plus the
-// diffusion term of Molteni & Colagrossi 2009, delta h c_s sum 2 (rho_j - rho_i) x_ji.grad W / r^2 V_j.
+// Density rate of fluid particle i due to j: continuity sum m_j v_ij . grad W plus the diffusion
+// term delta h c_s sum psi_ij x_ji . grad_i W / |x_ji|^2 V_j, with
+//   Molteni & Colagrossi 2009:  psi_ij = 2 (rho_j - rho_i)
+//   Antuono et al. 2010:        psi_ij = 2 (rho_j - rho_i) - (<grad rho>_i + <grad rho>_j) . x_ji
+// (a solid neighbour has no gradient of its own: <grad rho>_i stands in for it).
 template <class K>
 inline double pair_density_rate(const K& W, const Models& M, const Side& i, const Side& j, const Vec& xij,
-                                double r) {
+                                double r, const Vec& grad_i, const Vec& grad_j) {
   const Vec gw = grad_W(W, xij, r);
   double d = j.m * (i.v - j.v).dot(gw);
   const double delta = M.numerics.density_diffusion;
   if (delta > 0.0) {
     const double eta2 = 0.01 * M.h * M.h;
-    d += delta * M.h * M.eos.c_s * 2.0 * (j.rho - i.rho) * (-xij.dot(gw)) / (r * r + eta2) * (j.m / j.rho);
+    double psi = 2.0 * (j.rho - i.rho);
+    if (M.numerics.diffusion == DensityDiffusion::antuono2010) psi += (grad_i + grad_j).dot(xij);  // x_ji = -x_ij
+    d += delta * M.h * M.eos.c_s * psi * (-xij.dot(gw)) / (r * r + eta2) * (j.m / j.rho);
   }
   return d;
+}
+
+// Renormalised density gradient (Antuono et al. 2010): <grad rho>_i = (M_i^T)^-1 sum_j V_j (rho_j - rho_i) grad_i W,
+// M_i = sum_j V_j (x_j - x_i) (x) grad_i W (= I on a full support). Where M_i is near singular
+// (an isolated particle) the plain sum is used.
+template <class K>
+void density_gradient(const K& W, const Models& M, State& S, const Neighbours& N) {
+  auto& F = S.fluid;
+  const auto& Wl = S.walls;
+  const auto& B = S.body_particles;
+  const double R = M.support;
+  const std::int64_t n = static_cast<std::int64_t>(F.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    Mat L = Mat::Zero();
+    Vec g = Vec::Zero();
+    const double rho_i = F.rho[i];
+    auto add = [&](double V, double rho_j, const Vec& xij, double r) {
+      const Vec gw = grad_W(W, xij, r);
+      L -= (V * xij) * gw.transpose();
+      g += (V * (rho_j - rho_i)) * gw;
+    };
+    N.fluid.for_each_neighbour(F.x[i], R, [&](std::uint32_t j, const Vec& xij, double r) { add(F.m[j] / F.rho[j], F.rho[j], xij, r); });
+    N.walls.for_each_neighbour(F.x[i], R, [&](std::uint32_t j, const Vec& xij, double r) { add(Wl.volume[j], Wl.rho[j], xij, r); });
+    N.bodies.for_each_neighbour(F.x[i], R, [&](std::uint32_t j, const Vec& xij, double r) { add(B.volume[j], B.rho[j], xij, r); });
+    const double det = L.determinant();
+    F.grad_rho[i] = std::abs(det) > 0.1 ? Vec(L.transpose().inverse() * g) : g;
+  }
 }
 
 template <class K>
@@ -175,31 +210,59 @@ void fluid_rates(const K& W, const Models& M, State& S, const Neighbours& N) {
   const auto& Wl = S.walls;
   const auto& B = S.body_particles;
   const double R = M.support;
-  const bool continuity = M.numerics.density == DensityModel::continuity;
   const std::int64_t n = static_cast<std::int64_t>(F.size());
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     const Side si{F.m[i], F.rho[i], F.p[i], F.tau[i], F.v[i], F.v[i]};
     Vec a = M.gravity;
-    double d = 0.0;
     N.fluid.for_each_neighbour(F.x[i], R, [&](std::uint32_t j, const Vec& xij, double r) {
       if (j == static_cast<std::uint32_t>(i)) return;
       const Side sj{F.m[j], F.rho[j], F.p[j], F.tau[j], F.v[j], F.v[j]};
       a += pair_acceleration(W, M, si, sj, xij, r);
-      if (continuity) d += pair_density_rate(W, M, si, sj, xij, r);
     });
     auto ghost = [&](const SolidParticles& s) {
       return [&](std::uint32_t j, const Vec& xij, double r) {
         const Side sj{s.rho[j] * s.volume[j], s.rho[j], s.p[j], s.tau[j], s.v[j], s.v_ghost[j]};
         a += pair_acceleration(W, M, si, sj, xij, r);
-        if (continuity) d += pair_density_rate(W, M, si, sj, xij, r);
       };
     };
     N.walls.for_each_neighbour(F.x[i], R, ghost(Wl));
     N.bodies.for_each_neighbour(F.x[i], R, ghost(B));
     F.a[i] = a;
-    F.drho[i] = continuity ? d : 0.0;
   }
+}
+
+// Continuity with diffusion: D_i at the new positions with the half-step velocities, then
+// rho^{n+1} = rho^n + dt D_i. Density is drifted like position (leapfrog), which keeps the
+// acoustic system stable up to the usual CFL bound.
+template <class K>
+void continuity_density(const K& W, const Models& M, State& S, const Neighbours& N, double dt) {
+  auto& F = S.fluid;
+  const auto& Wl = S.walls;
+  const auto& B = S.body_particles;
+  const double R = M.support;
+  const std::int64_t n = static_cast<std::int64_t>(F.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    const Side si{F.m[i], F.rho[i], F.p[i], F.tau[i], F.v[i], F.v[i]};
+    double d = 0.0;
+    N.fluid.for_each_neighbour(F.x[i], R, [&](std::uint32_t j, const Vec& xij, double r) {
+      if (j == static_cast<std::uint32_t>(i)) return;
+      const Side sj{F.m[j], F.rho[j], F.p[j], F.tau[j], F.v[j], F.v[j]};
+      d += pair_density_rate(W, M, si, sj, xij, r, F.grad_rho[i], F.grad_rho[j]);
+    });
+    auto ghost = [&](const SolidParticles& s) {
+      return [&](std::uint32_t j, const Vec& xij, double r) {
+        const Side sj{s.rho[j] * s.volume[j], s.rho[j], s.p[j], s.tau[j], s.v[j], s.v_ghost[j]};
+        d += pair_density_rate(W, M, si, sj, xij, r, F.grad_rho[i], F.grad_rho[i]);
+      };
+    };
+    N.walls.for_each_neighbour(F.x[i], R, ghost(Wl));
+    N.bodies.for_each_neighbour(F.x[i], R, ghost(B));
+    F.drho[i] = d;
+  }
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) F.rho[i] += dt * F.drho[i];
 }
 
 // Paper, section 5: a solid particle feels the fluid-force sums over real fluid neighbours only;
@@ -263,8 +326,14 @@ void contact_forces(const Models& M, State& S, const Neighbours& N, std::vector<
 }
 
 template <class K>
-void evaluate_with(const K& W, const Models& M, State& S, Neighbours& N, Scratch& X) {
-  if (M.numerics.density == DensityModel::summation) density_summation(W, M, S, N);
+void evaluate_with(const K& W, const Models& M, State& S, Neighbours& N, Scratch& X, double dt) {
+  if (M.numerics.density == DensityModel::summation) {
+    density_summation(W, M, S, N);
+  } else {
+    if (M.numerics.diffusion == DensityDiffusion::antuono2010 && M.numerics.density_diffusion > 0.0)
+      density_gradient(W, M, S, N);
+    continuity_density(W, M, S, N, dt);
+  }
   equation_of_state(M, S.fluid);
   extrapolate_ghosts(W, M, S.fluid, N.fluid, S.walls, X.shepard_walls);
   extrapolate_ghosts(W, M, S.fluid, N.fluid, S.body_particles, X.shepard_bodies);
@@ -301,9 +370,9 @@ void build_neighbours(const Models& M, const Domain& D, const State& S, Neighbou
   N.bodies.build(D, M.support, S.body_particles.x);
 }
 
-void evaluate(const Models& M, const Domain& D, State& S, Neighbours& N, Scratch& X) {
+void evaluate(const Models& M, const Domain& D, State& S, Neighbours& N, Scratch& X, double dt) {
   build_neighbours(M, D, S, N);
-  std::visit([&](const auto& W) { evaluate_with(W, M, S, N, X); }, M.kernel);
+  std::visit([&](const auto& W) { evaluate_with(W, M, S, N, X, dt); }, M.kernel);
 }
 
 double stable_time_step(const Models& M, const State& S) {

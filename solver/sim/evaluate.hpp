@@ -1,6 +1,6 @@
 #pragma once
 // One evaluation of the right-hand side: from the positions, velocities and densities in the
-// state, compute densities (summation), pressures, ghost states of walls and bodies, stresses,
+// state, compute densities (summation, or the continuity equation's update), pressures, ghost states of walls and bodies, stresses,
 // fluid accelerations and density rates, body-particle forces, contact forces, and the bodies'
 // accelerations. Every loop is a gather over one particle's neighbours, so the result does not
 // depend on the thread count.
@@ -25,7 +25,9 @@ struct Scratch {
 
 void build_neighbours(const Models& models, const Domain& domain, const State& state, Neighbours& n);
 
-void evaluate(const Models& models, const Domain& domain, State& state, Neighbours& n, Scratch& scratch);
+// With the continuity equation the density is advanced here by dt (rho^{n+1} = rho^n + dt D,
+// D at the new positions with the half-step velocities); dt = 0 evaluates without advancing.
+void evaluate(const Models& models, const Domain& domain, State& state, Neighbours& n, Scratch& scratch, double dt);
 
 // The largest step the CFL, viscous, force and contact limits allow.
 double stable_time_step(const Models& models, const State& state);

@@ -23,8 +23,8 @@ Simulation::Simulation(const Case& c, State saved) : case_(c), models_(make_mode
 
 void Simulation::initialise() {
   // Two evaluations: the first sets the ghost densities that density summation reads.
-  evaluate(models_, domain_, state_, neighbours_, scratch_);
-  evaluate(models_, domain_, state_, neighbours_, scratch_);
+  evaluate(models_, domain_, state_, neighbours_, scratch_, 0.0);
+  evaluate(models_, domain_, state_, neighbours_, scratch_, 0.0);
   for (auto& b : state_.bodies) place_body_particles(b, state_.body_particles);
   state_.dt = stable_time_step(models_, state_);
   check_stability(models_, domain_, state_);
@@ -40,19 +40,13 @@ void Simulation::step(double dt_limit) {
   const double dt = std::min(state_.dt, dt_limit);
   const double half = 0.5 * dt;
   auto& F = state_.fluid;
-  const bool continuity = models_.numerics.density == DensityModel::continuity;
   const std::int64_t n = static_cast<std::int64_t>(F.size());
-  rho_half_.resize(F.size());
 
-  // kick (half) and drift
+  // kick (half) and drift; the density (continuity) is drifted inside evaluate()
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     F.v[i] += half * F.a[i];
     F.x[i] = domain_.wrap(F.x[i] + dt * F.v[i]);
-    if (continuity) {
-      rho_half_[i] = F.rho[i] + half * F.drho[i];
-      F.rho[i] = rho_half_[i] + half * F.drho[i];  // predicted rho^{n+1} for the evaluation
-    }
   }
   for (auto& b : state_.bodies) {
     if (b.fixed) continue;
@@ -64,14 +58,11 @@ void Simulation::step(double dt_limit) {
   }
   state_.time += dt;
 
-  evaluate(models_, domain_, state_, neighbours_, scratch_);
+  evaluate(models_, domain_, state_, neighbours_, scratch_, dt);
 
   // kick (half)
 #pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < n; ++i) {
-    F.v[i] += half * F.a[i];
-    if (continuity) F.rho[i] = rho_half_[i] + half * F.drho[i];
-  }
+  for (std::int64_t i = 0; i < n; ++i) F.v[i] += half * F.a[i];
   for (auto& b : state_.bodies) {
     if (b.fixed) continue;
     b.V += half * b.A;

@@ -52,7 +52,6 @@ class Simulation {
   State state_;
   Neighbours neighbours_;
   Scratch scratch_;
-  std::vector<double> rho_half_;
 };
 
 }  // namespace particula

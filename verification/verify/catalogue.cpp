@@ -1,0 +1,107 @@
+#include "verify/catalogue.hpp"
+
+#include <algorithm>
+
+#include "case/case_parser.hpp"
+#include "verify/measure.hpp"
+
+namespace particula::verify {
+
+const Level* CatalogueCase::level(const std::string& n) const {
+  for (const auto& l : levels)
+    if (l.name == n) return &l;
+  return nullptr;
+}
+
+namespace {
+std::vector<std::string> strings(TableReader& t, const TomlValue& table, const std::string& key) {
+  std::vector<std::string> out;
+  if (!t.has(key)) return out;
+  const auto& v = table.as_table().at(key);
+  if (!v.is_array()) t.fail(key, "expected an array of strings");
+  for (const auto& s : v.as_array()) {
+    if (!s.is_string()) t.fail(key, "expected an array of strings");
+    out.push_back(s.as_string().str);
+  }
+  t.pass_through(key);
+  return out;
+}
+}  // namespace
+
+CatalogueCase read_catalogue_case(const std::filesystem::path& file) {
+  const TomlValue root = load_case_tree(file.string());
+  CatalogueCase c;
+  c.file = file;
+  c.name = file.stem().string();
+  if (root.contains("case") && root.at("case").contains("description"))
+    c.description = root.at("case").at("description").as_string().str;
+  TomlValue scratch(TomlValue::table_type{});
+  if (root.contains("levels")) {
+    if (!root.at("levels").is_table()) throw CaseError(file.string() + ": [levels] must be a table of levels");
+    for (const auto& [name, table] : root.at("levels").as_table()) {
+      TomlValue s2(TomlValue::table_type{});
+      TableReader t(table, "levels." + name, s2);
+      Level l;
+      l.name = name;
+      if (!t.has("dx")) t.fail("dx", "a level lists its resolutions: dx = [...]");
+      const auto& dxs = table.at("dx");
+      if (!dxs.is_array() || dxs.as_array().empty()) t.fail("dx", "expected a non-empty array of numbers");
+      for (const auto& d : dxs.as_array()) {
+        const double v = d.is_floating() ? d.as_floating() : d.is_integer() ? static_cast<double>(d.as_integer()) : -1.0;
+        if (!(v > 0.0)) t.fail("dx", "every resolution must be a positive number");
+        l.dx.push_back(v);
+      }
+      t.pass_through("dx");
+      l.overrides = strings(t, table, "set");
+      t.finish();
+      std::sort(l.dx.begin(), l.dx.end(), std::greater<>());
+      c.levels.push_back(l);
+    }
+  }
+  if (root.contains("verify")) {
+    const TomlValue& verify = root.at("verify");
+    TableReader vt(verify, "verify", scratch);
+    for (auto& t : vt.array_of_tables("check")) {
+      CheckSpec s;
+      s.name = t.text("name", "");
+      if (s.name.empty()) t.fail("name", "every check has a name");
+      s.where = t.where("name");
+      s.measure = t.text("measure", "");
+      const auto& reg = measure_registry();
+      if (!reg.count(s.measure)) {
+        std::string known;
+        for (const auto& [k, v] : reg) known += (known.empty() ? "" : ", ") + k;
+        t.fail("measure", "unknown measure '" + s.measure + "'; known: " + known);
+      }
+      const bool across = reg.at(s.measure).across_runs;
+      s.metric = t.choice("metric", across ? "level" : "finest", {"finest", "each", "order", "level"});
+      if ((s.metric == "level") != across)
+        t.fail("metric", across ? "this measure compares runs: metric must be \"level\"" : "\"level\" is for measures that compare runs");
+      s.compare = t.choice("compare", s.metric == "order" ? ">=" : "<=", {"<=", ">="});
+      s.tolerance = t.number("tolerance", Range{});
+      s.reason = t.text("reason", "");
+      if (s.reason.empty()) t.fail("reason", "every tolerance carries its reason (a source, or the study behind it)");
+      s.reference = t.text("reference", "");
+      s.levels = strings(t, verify.at("check").as_array()[c.checks.size()], "levels");
+      s.table = verify.at("check").as_array()[c.checks.size()];
+      c.checks.push_back(s);
+    }
+    vt.finish();
+  }
+  return c;
+}
+
+std::vector<CatalogueCase> read_catalogue(const std::filesystem::path& folder) {
+  std::vector<std::filesystem::path> files;
+  for (const auto& e : std::filesystem::directory_iterator(folder))
+    if (e.path().extension() == ".toml") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  std::vector<CatalogueCase> out;
+  for (const auto& f : files) {
+    CatalogueCase c = read_catalogue_case(f);
+    if (!c.checks.empty()) out.push_back(std::move(c));
+  }
+  return out;
+}
+
+}  // namespace particula::verify

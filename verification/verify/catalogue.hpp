@@ -1,0 +1,39 @@
+#pragma once
+// The verification catalogue: cases with levels of resolution and checks, all declared in the
+// case files (verification/cases/*.toml, sections [levels.*] and [[verify.check]]).
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "case/toml_reader.hpp"
+
+namespace particula::verify {
+
+struct Level {
+  std::string name;                    // "quick" (CI) or "full" (the report)
+  std::vector<double> dx;              // resolutions, any order (run coarsest first)
+  std::vector<std::string> overrides;  // extra --set for this level
+};
+
+struct CheckSpec {
+  std::string name, measure, metric, compare, reason, reference;
+  double tolerance = 0.0;
+  std::vector<std::string> levels;     // empty: every level
+  TomlValue table;                     // the whole check table: the measure reads its arguments
+  std::string where;                   // file:line of the check
+};
+
+struct CatalogueCase {
+  std::string name, description;
+  std::filesystem::path file;
+  std::vector<Level> levels;
+  std::vector<CheckSpec> checks;
+  const Level* level(const std::string& name) const;
+};
+
+// Reads the levels and checks of one case file; throws CaseError naming file, line and key.
+CatalogueCase read_catalogue_case(const std::filesystem::path& file);
+// Every *.toml in the folder that declares checks, sorted by name.
+std::vector<CatalogueCase> read_catalogue(const std::filesystem::path& folder);
+
+}  // namespace particula::verify

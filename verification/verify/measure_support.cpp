@@ -1,0 +1,82 @@
+#include <algorithm>
+#include <fstream>
+#include <numeric>
+#include <sstream>
+#include <stdexcept>
+
+#include "io/atomic_file.hpp"
+#include "verify/measure.hpp"
+
+namespace particula::verify {
+
+void MeasureInput::emit(const std::vector<std::string>& columns, const std::vector<std::vector<double>>& rows) const {
+  const auto dir = run().dir() / "measured";
+  std::filesystem::create_directories(dir);
+  std::ostringstream s;
+  s.precision(12);
+  for (std::size_t c = 0; c < columns.size(); ++c) s << (c ? "," : "") << columns[c];
+  s << '\n';
+  for (const auto& r : rows) {
+    for (std::size_t c = 0; c < r.size(); ++c) s << (c ? "," : "") << r[c];
+    s << '\n';
+  }
+  write_text_atomically(dir / (check_id + ".csv"), s.str());
+}
+
+Window read_window(TableReader& args, const std::string& key) {
+  Window w;
+  if (!args.has(key)) return w;
+  const Vec v = args.vec(key);
+  w.t0 = v.x();
+  w.t1 = v.y();
+  if (!(w.t1 >= w.t0)) args.fail(key, "the window's end must not precede its start");
+  return w;
+}
+
+std::vector<double> ReferenceTable::column(const std::string& name) const {
+  const auto it = std::find(columns.begin(), columns.end(), name);
+  if (it == columns.end()) throw std::runtime_error("reference table has no column '" + name + "'");
+  const std::size_t c = static_cast<std::size_t>(it - columns.begin());
+  std::vector<double> out;
+  for (const auto& r : rows) out.push_back(r.at(c));
+  return out;
+}
+
+ReferenceTable read_reference(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error(file.string() + ": cannot open the reference table");
+  ReferenceTable t;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> cells;
+    std::istringstream s(line);
+    std::string c;
+    while (std::getline(s, c, ',')) cells.push_back(c);
+    if (t.columns.empty()) {
+      t.columns = cells;
+      continue;
+    }
+    std::vector<double> row;
+    for (const auto& x : cells) row.push_back(std::stod(x));
+    t.rows.push_back(row);
+  }
+  return t;
+}
+
+double interpolate(std::vector<double> x, std::vector<double> y, double at) {
+  std::vector<std::size_t> order(x.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](auto a, auto b) { return x[a] < x[b]; });
+  std::vector<double> xs, ys;
+  for (auto k : order) { xs.push_back(x[k]); ys.push_back(y[k]); }
+  if (xs.empty()) throw std::runtime_error("interpolation in an empty table");
+  if (at <= xs.front()) return ys.front();
+  if (at >= xs.back()) return ys.back();
+  const auto it = std::upper_bound(xs.begin(), xs.end(), at);
+  const std::size_t k = static_cast<std::size_t>(it - xs.begin());
+  const double f = (at - xs[k - 1]) / (xs[k] - xs[k - 1]);
+  return ys[k - 1] + f * (ys[k] - ys[k - 1]);
+}
+
+}  // namespace particula::verify

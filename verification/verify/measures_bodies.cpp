@@ -1,0 +1,239 @@
+// Rigid-body measures: floating equilibrium against Archimedes, free fall, rest on the bottom,
+// contact force against the apparent weight, and convergence of trajectories.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "analytic/archimedes.hpp"
+#include "analytic/free_fall.hpp"
+#include "verify/measures.hpp"
+
+namespace particula::verify {
+
+namespace {
+const BodySpec& body_spec(MeasureInput& in, const std::string& name) {
+  for (const auto& b : in.run().config().bodies)
+    if (b.name == name) return b;
+  in.args.fail("body", "no body named '" + name + "' in the case");
+}
+std::size_t body_index(MeasureInput& in, const std::string& name) {
+  const auto& bodies = in.run().config().bodies;
+  for (std::size_t k = 0; k < bodies.size(); ++k)
+    if (bodies[k].name == name) return k;
+  in.args.fail("body", "no body named '" + name + "' in the case");
+}
+double body_height(const BodySpec& b) { return b.shape.hi.y() - b.shape.lo.y(); }
+double body_width(const BodySpec& b) { return b.shape.hi.x() - b.shape.lo.x(); }
+std::size_t nearest_row(const std::vector<double>& t, double at) {
+  std::size_t best = 0;
+  for (std::size_t k = 1; k < t.size(); ++k)
+    if (std::abs(t[k] - at) < std::abs(t[best] - at)) best = k;
+  return best;
+}
+double lowest_body_particle(const Snapshot& s, std::int32_t body) {
+  double y = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < s.body_x.size(); ++i)
+    if (s.body_id[i] == body) y = std::min(y, s.body_x[i].y());
+  return y;
+}
+}  // namespace
+
+// |draft - (rho_b/rho_w) H_b| / dx, mean over the window; draft = free surface (measured in
+// x_range, away from the body) - the body's bottom (its lowest particle - dx/2). Args: body,
+// window, x_range.
+double body_draft_error(MeasureInput& in) {
+  const std::string name = in.args.text("body", "box");
+  const BodySpec& b = body_spec(in, name);
+  const auto id = static_cast<std::int32_t>(body_index(in, name));
+  const Window w = read_window(in.args);
+  const Vec xr = in.args.vec("x_range");
+  const RunOutput& run = in.run();
+  const analytic::FloatingBox box{body_width(b), body_height(b), b.density / run.config().fluid.rho0};
+  const double exact = analytic::draft(box);
+  double sum = 0.0;
+  int n = 0;
+  std::vector<std::vector<double>> rows;
+  for (std::size_t k = 0; k < run.snapshot_count(); ++k) {
+    const Snapshot& s = run.snapshot(k);
+    const double surface = free_surface_height(s, run.dx(), xr.x(), xr.y());
+    const double draft = surface - (lowest_body_particle(s, id) - 0.5 * run.dx());
+    rows.push_back({run.snapshot_time(k), draft, exact});
+    if (w.contains(run.snapshot_time(k))) { sum += draft; ++n; }
+  }
+  if (n == 0) in.args.fail("window", "no snapshot in the window");
+  in.emit({"time", "draft", "archimedes"}, rows);
+  return std::abs(sum / n - exact) / run.dx();
+}
+
+// The largest |theta - theta_0| in the window [rad].
+double body_angle_max(MeasureInput& in) {
+  const std::string name = in.args.text("body", "box");
+  const Window w = read_window(in.args);
+  const auto t = in.run().column("time");
+  const auto th = in.run().column(name + ".theta");
+  double m = 0.0;
+  for (std::size_t k = 0; k < t.size(); ++k)
+    if (w.contains(t[k])) m = std::max(m, std::abs(th[k] - th[0]));
+  return m;
+}
+
+// Standard deviation of the body's height in a late window over that in an early window.
+double heave_decay(MeasureInput& in) {
+  const std::string name = in.args.text("body", "box");
+  const Window early = read_window(in.args, "early");
+  const Window late = read_window(in.args, "late");
+  const auto t = in.run().column("time");
+  const auto y = in.run().column(name + ".y");
+  auto spread = [&](const Window& w) {
+    double s = 0, s2 = 0;
+    int n = 0;
+    for (std::size_t k = 0; k < t.size(); ++k)
+      if (w.contains(t[k])) { s += y[k]; s2 += y[k] * y[k]; ++n; }
+    return n > 1 ? std::sqrt(std::max(0.0, s2 / n - (s / n) * (s / n))) : std::nan("");
+  };
+  const double a = spread(early), b = spread(late);
+  if (!(a > 0.0)) in.args.fail("early", "the body does not move in the early window");
+  std::vector<std::vector<double>> rows;
+  for (std::size_t k = 0; k < t.size(); ++k) rows.push_back({t[k], y[k]});
+  in.emit({"time", "y"}, rows);
+  return b / a;
+}
+
+// The most fluid particles found inside the body's shape (in its current pose) in any snapshot.
+double fluid_inside_body(MeasureInput& in) {
+  const std::string name = in.args.text("body", "box");
+  const BodySpec& b = body_spec(in, name);
+  const RunOutput& run = in.run();
+  const auto t = run.column("time");
+  const auto X = run.column(name + ".x"), Y = run.column(name + ".y"), th = run.column(name + ".theta");
+  const Vec X0(X[0], Y[0]);
+  std::size_t worst = 0;
+  for (std::size_t k = 0; k < run.snapshot_count(); ++k) {
+    const std::size_t row = nearest_row(t, run.snapshot_time(k));
+    const Vec Xk(X[row], Y[row]);
+    std::size_t n = 0;
+    for (const auto& x : run.snapshot(k).x) {
+      // Back to the initial pose: rotate about the centre of mass by -(theta - theta0).
+      const Vec local = X0 + rotate(x - Xk, -(th[row] - th[0]));
+      if (b.shape.contains(local)) ++n;
+    }
+    worst = std::max(worst, n);
+  }
+  return static_cast<double>(worst);
+}
+
+// max |Y - (Y0 + V0 t - g t^2/2)| / dx over the window (before the body meets the water).
+double free_fall_error(MeasureInput& in) {
+  const std::string name = in.args.text("body", "box");
+  const Window w = read_window(in.args);
+  const RunOutput& run = in.run();
+  const auto t = run.column("time"), y = run.column(name + ".y"), vy = run.column(name + ".vy");
+  const double g = run.config().gravity.norm();
+  double m = 0.0;
+  for (std::size_t k = 0; k < t.size(); ++k)
+    if (w.contains(t[k])) m = std::max(m, std::abs(y[k] - analytic::free_fall_position(y[0], vy[0], g, t[k] - t[0])));
+  return m / run.dx();
+}
+
+// |gap between the body's bottom and the floor| / dx, mean over the window. Args: body, floor,
+// window. The bottom is the lowest body particle - dx/2.
+double rest_position_error(MeasureInput& in) {
+  const std::string name = in.args.text("body", "box");
+  const auto id = static_cast<std::int32_t>(body_index(in, name));
+  const double floor = in.args.number("floor", Range{});
+  const Window w = read_window(in.args);
+  const RunOutput& run = in.run();
+  double sum = 0.0;
+  int n = 0;
+  for (std::size_t k = 0; k < run.snapshot_count(); ++k)
+    if (w.contains(run.snapshot_time(k))) {
+      sum += lowest_body_particle(run.snapshot(k), id) - 0.5 * run.dx() - floor;
+      ++n;
+    }
+  if (n == 0) in.args.fail("window", "no snapshot in the window");
+  return std::abs(sum / n) / run.dx();
+}
+
+// |V| at the end of the run over sqrt(g L), L the body's height.
+double body_final_speed(MeasureInput& in) {
+  const std::string name = in.args.text("body", "box");
+  const BodySpec& b = body_spec(in, name);
+  const auto vx = in.run().column(name + ".vx"), vy = in.run().column(name + ".vy");
+  const double L = body_height(b), g = in.run().config().gravity.norm();
+  return std::hypot(vx.back(), vy.back()) / std::sqrt(g * L);
+}
+
+// |omega| L / sqrt(g L) at the end of the run.
+double body_final_spin(MeasureInput& in) {
+  const std::string name = in.args.text("body", "box");
+  const BodySpec& b = body_spec(in, name);
+  const auto w = in.run().column(name + ".omega");
+  const double L = body_height(b), g = in.run().config().gravity.norm();
+  return std::abs(w.back()) * L / std::sqrt(g * L);
+}
+
+// |mean vertical contact force - (rho_s - rho) g A| / ((rho_s - rho) g A) over the window.
+double contact_force_error(MeasureInput& in) {
+  const std::string name = in.args.text("body", "box");
+  const BodySpec& b = body_spec(in, name);
+  const Window w = read_window(in.args);
+  const RunOutput& run = in.run();
+  const double A = body_width(b) * body_height(b);
+  const double apparent = (b.density - run.config().fluid.rho0) * run.config().gravity.norm() * A;
+  const auto t = run.column("time"), f = run.column(name + ".contact_fy");
+  double sum = 0.0;
+  int n = 0;
+  std::vector<std::vector<double>> rows;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    rows.push_back({t[k], f[k] / apparent});
+    if (w.contains(t[k])) { sum += f[k]; ++n; }
+  }
+  if (n == 0) in.args.fail("window", "no samples in the window");
+  in.emit({"time", "contact_force_over_apparent_weight"}, rows);
+  return std::abs(sum / n - apparent) / apparent;
+}
+
+// The largest sinking speed in the window over the terminal-speed estimate
+// U_t = sqrt(2 (s - 1) g a / C_d) (a the width). Args: body, window, drag_coefficient.
+double sinking_speed_ratio(MeasureInput& in) {
+  const std::string name = in.args.text("body", "box");
+  const BodySpec& b = body_spec(in, name);
+  const Window w = read_window(in.args);
+  const double Cd = in.args.number("drag_coefficient", Range::positive());
+  const RunOutput& run = in.run();
+  const double s = b.density / run.config().fluid.rho0;
+  const double Ut = analytic::sinking_terminal_speed(s, run.config().gravity.norm(), body_width(b), Cd);
+  const auto t = run.column("time"), vy = run.column(name + ".vy");
+  double m = 0.0;
+  for (std::size_t k = 0; k < t.size(); ++k)
+    if (w.contains(t[k])) m = std::max(m, -vy[k]);
+  return m / Ut;
+}
+
+// Across the level's runs (coarsest first): d_k = RMS over time of y_k(t) - y_{k+1}(t); returns
+// d_last / d_first, below 1 when successive refinements move the trajectory less and less.
+double trajectory_convergence(MeasureInput& in) {
+  const std::string name = in.args.text("body", "box");
+  const Window w = read_window(in.args);
+  if (in.runs.size() < 3) in.args.fail("measure", "needs at least three resolutions in the level");
+  std::vector<double> d;
+  std::vector<std::vector<double>> rows;
+  for (std::size_t k = 0; k + 1 < in.runs.size(); ++k) {
+    const auto ta = in.runs[k].column("time"), ya = in.runs[k].column(name + ".y");
+    const auto tb = in.runs[k + 1].column("time"), yb = in.runs[k + 1].column(name + ".y");
+    double s = 0.0;
+    int n = 0;
+    for (std::size_t j = 0; j < ta.size(); ++j)
+      if (w.contains(ta[j]) && ta[j] <= tb.back()) {
+        const double e = ya[j] - interpolate(tb, yb, ta[j]);
+        s += e * e;
+        ++n;
+      }
+    d.push_back(n ? std::sqrt(s / n) : std::nan(""));
+    rows.push_back({in.runs[k].dx(), in.runs[k + 1].dx(), d.back()});
+  }
+  in.emit({"dx_coarse", "dx_fine", "rms_difference"}, rows);
+  return d.back() / d.front();
+}
+
+}  // namespace particula::verify

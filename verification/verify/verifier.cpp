@@ -1,0 +1,231 @@
+#include "verify/verifier.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <fstream>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "case/case_parser.hpp"
+#include "io/atomic_file.hpp"
+#include "io/checkpoint.hpp"
+#include "run/runner.hpp"
+#include "verify/measure.hpp"
+#include "verify/run_output.hpp"
+
+namespace particula::verify {
+
+namespace {
+
+std::string dx_label(double dx) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "dx_%.6g", dx);
+  return buf;
+}
+
+std::string file_safe(const std::string& s) {
+  std::string out;
+  for (char c : s) out += (std::isalnum(static_cast<unsigned char>(c)) ? c : '_');
+  return out;
+}
+
+std::string read_file(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A finished run with the same case text and overrides is kept when reuse is on.
+bool finished_with(const std::filesystem::path& dir, const std::string& text, const std::vector<std::string>& overrides,
+                   double end_time) {
+  try {
+    CheckpointMeta m;
+    const State s = read_checkpoint(dir / "checkpoint.h5", m);
+    return m.case_text == text && m.overrides == overrides && s.time >= end_time * (1 - 1e-12);
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+bool passes(double v, const std::string& compare, double tol) {
+  if (!std::isfinite(v)) return false;
+  return compare == "<=" ? v <= tol : v >= tol;
+}
+
+}  // namespace
+
+double observed_order(const std::vector<double>& dx, const std::vector<double>& values) {
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  const double n = static_cast<double>(dx.size());
+  for (std::size_t k = 0; k < dx.size(); ++k) {
+    const double x = std::log(dx[k]), y = std::log(values[k]);
+    sx += x; sy += y; sxx += x * x; sxy += x * y;
+  }
+  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+
+std::vector<CheckResult> verify_case(const CatalogueCase& c, const VerifyOptions& o, CaseRuns* stats) {
+  const Level* level = c.level(o.level);
+  std::vector<CheckResult> results;
+  if (!level) {
+    CheckResult r;
+    r.case_name = c.name;
+    r.check = "(level)";
+    r.error = c.file.string() + ": no [levels." + o.level + "]";
+    results.push_back(r);
+    return results;
+  }
+  const std::string text = read_file(c.file);
+  std::vector<RunOutput> runs;
+  for (double dx : level->dx) {
+    RunOptions ro;
+    ro.case_path = c.file.string();
+    ro.overrides = level->overrides;
+    ro.overrides.insert(ro.overrides.end(), o.extra_overrides.begin(), o.extra_overrides.end());
+    std::ostringstream d;
+    d.precision(17);
+    d << "numerics.dx=" << dx;
+    ro.overrides.push_back(d.str());
+    ro.out = o.out / c.name / dx_label(dx);
+    ro.progress = false;
+    const Case resolved = load_case(ro.case_path, ro.overrides);
+    if (o.progress) std::fprintf(stderr, "  %s  dx = %g ... ", c.name.c_str(), dx);
+    std::fflush(stderr);
+    if (o.reuse && finished_with(ro.out, text, ro.overrides, resolved.output.end_time)) {
+      if (o.progress) std::fprintf(stderr, "kept from an earlier run\n");
+    } else {
+      std::filesystem::remove_all(ro.out);
+      const RunSummary s = run_case(ro);
+      if (o.progress)
+        std::fprintf(stderr, "%s, %llu steps, %zu particles, %.1f s\n", s.ok ? "done" : "UNSTABLE",
+                     static_cast<unsigned long long>(s.steps), s.fluid + s.walls + s.body_particles, s.wall_seconds);
+      if (!s.ok) std::fprintf(stderr, "    %s\n", s.message.c_str());
+      if (stats) {
+        stats->dx.push_back(dx);
+        stats->wall_seconds.push_back(s.wall_seconds);
+        stats->steps.push_back(s.steps);
+        stats->particles.push_back(s.fluid + s.walls + s.body_particles);
+      }
+    }
+    runs.emplace_back(resolved, ro.out, dx);
+  }
+  for (const auto& spec : c.checks) {
+    if (!spec.levels.empty() && std::find(spec.levels.begin(), spec.levels.end(), o.level) == spec.levels.end()) continue;
+    CheckResult r;
+    r.case_name = c.name;
+    r.check = spec.name;
+    r.measure = spec.measure;
+    r.metric = spec.metric;
+    r.compare = spec.compare;
+    r.reason = spec.reason;
+    r.reference = spec.reference;
+    r.where = spec.where;
+    r.tolerance = spec.tolerance;
+    try {
+      const MeasureInfo& info = measure_registry().at(spec.measure);
+      auto evaluate = [&](std::size_t index) {
+        TomlValue scratch(TomlValue::table_type{});
+        TableReader args(spec.table, "verify.check[" + spec.name + "]", scratch);
+        for (const char* k : {"name", "measure", "metric", "compare", "tolerance", "reason", "reference", "levels"})
+          args.pass_through(k);
+        MeasureInput in{runs, index, args, o.reference_dir, file_safe(spec.name)};
+        const double v = info.fn(in);
+        args.finish();
+        return v;
+      };
+      if (spec.metric == "level") {
+        r.measured = evaluate(runs.size() - 1);
+      } else {
+        for (std::size_t k = 0; k < runs.size(); ++k) {
+          r.dx.push_back(runs[k].dx());
+          r.values.push_back(evaluate(k));
+        }
+        if (spec.metric == "finest") r.measured = r.values.back();
+        else if (spec.metric == "each") {
+          r.measured = r.values.front();
+          for (double v : r.values) r.measured = spec.compare == "<=" ? std::max(r.measured, v) : std::min(r.measured, v);
+        } else {
+          if (runs.size() < 3) throw std::runtime_error("an observed order needs at least three resolutions");
+          r.measured = observed_order(r.dx, r.values);
+        }
+      }
+      r.pass = passes(r.measured, r.compare, r.tolerance);
+    } catch (const std::exception& e) {
+      r.error = e.what();
+      r.pass = false;
+    }
+    results.push_back(r);
+  }
+  return results;
+}
+
+void print_table(const std::vector<CheckResult>& results) {
+  std::printf("%-18s %-44s %12s %3s %10s  %s\n", "case", "check", "measured", "", "tolerance", "result");
+  int failed = 0;
+  for (const auto& r : results) {
+    std::printf("%-18s %-44s %12.4g %3s %10.4g  %s\n", r.case_name.c_str(), r.check.substr(0, 44).c_str(), r.measured,
+                r.compare.c_str(), r.tolerance, r.pass ? "PASS" : "FAIL");
+    if (!r.error.empty()) std::printf("    error: %s\n", r.error.c_str());
+    if (!r.pass) ++failed;
+  }
+  std::printf("%zu checks: %zu passed, %d failed\n", results.size(), results.size() - failed, failed);
+}
+
+namespace {
+std::string json_escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    if (c == '"' || c == '\\') { o += '\\'; o += c; }
+    else if (c == '\n') o += "\\n";
+    else if (static_cast<unsigned char>(c) < 0x20) o += ' ';
+    else o += c;
+  }
+  return o;
+}
+std::string csv_escape(const std::string& s) {
+  std::string o = "\"";
+  for (char c : s) o += (c == '"' ? std::string("\"\"") : std::string(1, c));
+  return o + "\"";
+}
+std::string number(double v) {
+  if (!std::isfinite(v)) return "null";
+  std::ostringstream s;
+  s.precision(10);
+  s << v;
+  return s.str();
+}
+}  // namespace
+
+void write_results(const std::filesystem::path& folder, const std::vector<CheckResult>& results) {
+  std::filesystem::create_directories(folder);
+  std::ostringstream csv, json;
+  csv << "case,check,measure,metric,measured,compare,tolerance,pass,reason,reference,dx,values,error\n";
+  json << "[\n";
+  for (std::size_t k = 0; k < results.size(); ++k) {
+    const auto& r = results[k];
+    std::string dxs, vals, dxs_json, vals_json;
+    for (std::size_t j = 0; j < r.dx.size(); ++j) {
+      dxs += (j ? ";" : "") + number(r.dx[j]);
+      vals += (j ? ";" : "") + number(r.values[j]);
+      dxs_json += (j ? ", " : "") + number(r.dx[j]);
+      vals_json += (j ? ", " : "") + number(r.values[j]);
+    }
+    csv << r.case_name << ',' << csv_escape(r.check) << ',' << r.measure << ',' << r.metric << ',' << number(r.measured)
+        << ',' << r.compare << ',' << number(r.tolerance) << ',' << (r.pass ? "PASS" : "FAIL") << ',' << csv_escape(r.reason)
+        << ',' << csv_escape(r.reference) << ',' << dxs << ',' << vals << ',' << csv_escape(r.error) << '\n';
+    json << "  {\"case\": \"" << r.case_name << "\", \"check\": \"" << json_escape(r.check) << "\", \"measure\": \""
+         << r.measure << "\", \"metric\": \"" << r.metric << "\", \"measured\": " << number(r.measured)
+         << ", \"compare\": \"" << r.compare << "\", \"tolerance\": " << number(r.tolerance)
+         << ", \"pass\": " << (r.pass ? "true" : "false") << ", \"reason\": \"" << json_escape(r.reason)
+         << "\", \"reference\": \"" << json_escape(r.reference) << "\", \"dx\": [" << dxs_json << "], \"values\": ["
+         << vals_json << "], \"error\": \"" << json_escape(r.error) << "\"}" << (k + 1 < results.size() ? "," : "") << "\n";
+  }
+  json << "]\n";
+  write_text_atomically(folder / "results.csv", csv.str());
+  write_text_atomically(folder / "results.json", json.str());
+}
+
+}  // namespace particula::verify
