@@ -21,10 +21,8 @@ RigidBody make_rigid_body(std::string name, BodyParticles& P, std::size_t first,
     P.r_body[k] = rotate(r, -angle);
   }
   b.theta = angle;
-  if (!fixed) {
-    b.V = velocity;
-    b.omega = angular_velocity;
-  }
+  b.V = velocity;
+  b.omega = angular_velocity;
   place_body_particles(b, P);
   return b;
 }

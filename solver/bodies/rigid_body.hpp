@@ -15,7 +15,7 @@ struct RigidBody {
   std::string name;
   double mass = 0.0;     // M = sum m_i (6) [kg/m]
   double inertia = 0.0;  // I = sum m_i |r_i|^2 (7) [kg m]
-  bool fixed = false;
+  bool fixed = false;    // kinematic: moves with its initial V and omega whatever the loads (0: held)
   Vec X = Vec::Zero();   // centre of mass (8) [m]
   Vec V = Vec::Zero();   // velocity (9) [m/s]
   Vec A = Vec::Zero();   // acceleration from the last evaluation [m/s^2]

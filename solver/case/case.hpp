@@ -57,7 +57,8 @@ struct BodySpec {
   double density = 0.0;       // [kg/m^3]
   Vec velocity = Vec::Zero();
   double angular_velocity = 0.0;
-  bool fixed = false;         // held in place (a fixed obstacle that still reports its force)
+  bool fixed = false;         // kinematic: keeps its initial velocity and angular velocity (a driven
+                              // cylinder, a held obstacle) and still reports the loads on it
 };
 
 struct ProbeSpec {
@@ -93,7 +94,8 @@ struct Numerics {
 // Normal spring-dashpot contact between solid particles of different bodies (or a body and a
 // wall), with Coulomb friction; see bodies/contact.hpp.
 struct ContactModel {
-  double stiffness = 0.0;     // per particle pair [N/m per m]; 0: from the rule in contact.hpp
+  double stiffness = 0.0;     // per particle pair [N/m per m]; 0: from the rule in sim/evaluate.hpp
+  double distance = 1.0;      // particle centres touch at distance * dx
   double restitution = 0.2;
   double friction = 0.3;
 };

@@ -159,6 +159,7 @@ Case read_case(const TomlValue& root) {
   {
     auto t = top.table("contact");
     c.contact.stiffness = t.number("stiffness", 0.0, Range::non_negative());
+    c.contact.distance = t.number("distance", 1.0, Range::closed(0.5, 3.0));
     c.contact.restitution = t.number("restitution", 0.2, {0.0, 1.0, true, false});
     c.contact.friction = t.number("friction", 0.3, Range::closed(0.0, 2.0));
     t.finish();

@@ -22,10 +22,8 @@ struct Side {
 
 // Acceleration of fluid particle i due to neighbour j (no gravity), Eqs. (16)-(17) with Monaghan's
 // artificial viscosity or Morris 1997. xij = x_i - x_j, r = |xij|.
-template <class K>
-inline Vec pair_acceleration(const K& W, const Models& M, const Side& i, const Side& j, const Vec& xij,
-                             double r) {
-  const Vec gw = grad_W(W, xij, r);
+inline Vec pair_acceleration(const Models& M, const Side& i, const Side& j, const Vec& xij, const Vec& gw) {
+  const double r2 = xij.squaredNorm();
   const double inv_rr = 1.0 / (i.rho * j.rho);
   // (16): -sum m_j (p_i + p_j)/(rho_i rho_j) grad_i W
   Vec a = -(j.m * (i.p + j.p) * inv_rr) * gw;
@@ -37,7 +35,7 @@ inline Vec pair_acceleration(const K& W, const Models& M, const Side& i, const S
       break;
     case ViscosityModel::morris1997:
       // Morris, Fox & Zhu 1997, Eq. (8) with equal viscosities
-      a += (j.m * 2.0 * M.mu * inv_rr * xij.dot(gw) / (r * r + eta2)) * (i.v_visc - j.v_visc);
+      a += (j.m * 2.0 * M.mu * inv_rr * xij.dot(gw) / (r2 + eta2)) * (i.v_visc - j.v_visc);
       break;
     case ViscosityModel::none: break;
   }
@@ -45,7 +43,7 @@ inline Vec pair_acceleration(const K& W, const Models& M, const Side& i, const S
     // Monaghan 1992: Pi_ij = (-alpha c mu_ij + beta mu_ij^2)/rho_bar for approaching pairs
     const double vx = (i.v_visc - j.v_visc).dot(xij);
     if (vx < 0.0) {
-      const double mu_ij = M.h * vx / (r * r + eta2);
+      const double mu_ij = M.h * vx / (r2 + eta2);
       const double rho_bar = 0.5 * (i.rho + j.rho);
       const double Pi = (-M.numerics.alpha * M.eos.c_s * mu_ij + M.numerics.beta * mu_ij * mu_ij) / rho_bar;
       a -= (j.m * Pi) * gw;
@@ -59,17 +57,15 @@ inline Vec pair_acceleration(const K& W, const Models& M, const Side& i, const S
 //   Molteni & Colagrossi 2009:  psi_ij = 2 (rho_j - rho_i)
 //   Antuono et al. 2010:        psi_ij = 2 (rho_j - rho_i) - (<grad rho>_i + <grad rho>_j) . x_ji
 // (a solid neighbour has no gradient of its own: <grad rho>_i stands in for it).
-template <class K>
-inline double pair_density_rate(const K& W, const Models& M, const Side& i, const Side& j, const Vec& xij,
-                                double r, const Vec& grad_i, const Vec& grad_j) {
-  const Vec gw = grad_W(W, xij, r);
+inline double pair_density_rate(const Models& M, const Side& i, const Side& j, const Vec& xij, const Vec& gw,
+                                const Vec& grad_i, const Vec& grad_j) {
   double d = j.m * (i.v - j.v).dot(gw);
   const double delta = M.numerics.density_diffusion;
   if (delta > 0.0) {
     const double eta2 = 0.01 * M.h * M.h;
     double psi = 2.0 * (j.rho - i.rho);
     if (M.numerics.diffusion == DensityDiffusion::antuono2010) psi += (grad_i + grad_j).dot(xij);  // x_ji = -x_ij
-    d += delta * M.h * M.eos.c_s * psi * (-xij.dot(gw)) / (r * r + eta2) * (j.m / j.rho);
+    d += delta * M.h * M.eos.c_s * psi * (-xij.dot(gw)) / (xij.squaredNorm() + eta2) * (j.m / j.rho);
   }
   return d;
 }
@@ -77,48 +73,39 @@ inline double pair_density_rate(const K& W, const Models& M, const Side& i, cons
 // Renormalised density gradient (Antuono et al. 2010): <grad rho>_i = (M_i^T)^-1 sum_j V_j (rho_j - rho_i) grad_i W,
 // M_i = sum_j V_j (x_j - x_i) (x) grad_i W (= I on a full support). Where M_i is near singular
 // (an isolated particle) the plain sum is used.
-template <class K>
-void density_gradient(const K& W, const Models& M, State& S, const Neighbours& N) {
+void density_gradient(const Models& M, State& S, const Neighbours& N) {
   auto& F = S.fluid;
   const auto& Wl = S.walls;
   const auto& B = S.body_particles;
-  const double R = M.support;
   const std::int64_t n = static_cast<std::int64_t>(F.size());
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     Mat L = Mat::Zero();
     Vec g = Vec::Zero();
     const double rho_i = F.rho[i];
-    auto add = [&](double V, double rho_j, const Vec& xij, double r) {
-      const Vec gw = grad_W(W, xij, r);
+    auto add = [&](double V, double rho_j, const Vec& xij, const Vec& gw) {
       L -= (V * xij) * gw.transpose();
       g += (V * (rho_j - rho_i)) * gw;
     };
-    N.fluid.for_each_neighbour(F.x[i], R, [&](std::uint32_t j, const Vec& xij, double r) { add(F.m[j] / F.rho[j], F.rho[j], xij, r); });
-    N.walls.for_each_neighbour(F.x[i], R, [&](std::uint32_t j, const Vec& xij, double r) { add(Wl.volume[j], Wl.rho[j], xij, r); });
-    N.bodies.for_each_neighbour(F.x[i], R, [&](std::uint32_t j, const Vec& xij, double r) { add(B.volume[j], B.rho[j], xij, r); });
+    N.ff.for_each(i, [&](std::uint32_t j, const Vec& xij, double, const Vec& gw) { add(F.m[j] / F.rho[j], F.rho[j], xij, gw); });
+    N.fw.for_each(i, [&](std::uint32_t j, const Vec& xij, double, const Vec& gw) { add(Wl.volume[j], Wl.rho[j], xij, gw); });
+    N.fb.for_each(i, [&](std::uint32_t j, const Vec& xij, double, const Vec& gw) { add(B.volume[j], B.rho[j], xij, gw); });
     const double det = L.determinant();
     F.grad_rho[i] = std::abs(det) > 0.1 ? Vec(L.transpose().inverse() * g) : g;
   }
 }
 
-template <class K>
-void density_summation(const K& W, const Models& M, State& S, const Neighbours& N) {
+void density_summation(const Models& M, State& S, const Neighbours& N) {
   auto& F = S.fluid;
   const auto& Wl = S.walls;
   const auto& B = S.body_particles;
-  const double R = M.support;
   const std::int64_t n = static_cast<std::int64_t>(F.size());
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     double rho = 0.0;
-    N.fluid.for_each_neighbour(F.x[i], R, [&](std::uint32_t j, const Vec&, double r) { rho += F.m[j] * W.W(r); });
-    N.walls.for_each_neighbour(F.x[i], R, [&](std::uint32_t j, const Vec&, double r) {
-      rho += Wl.rho[j] * Wl.volume[j] * W.W(r);
-    });
-    N.bodies.for_each_neighbour(F.x[i], R, [&](std::uint32_t j, const Vec&, double r) {
-      rho += B.rho[j] * B.volume[j] * W.W(r);
-    });
+    N.ff.for_each(i, [&](std::uint32_t j, const Vec&, double w, const Vec&) { rho += F.m[j] * w; });
+    N.fw.for_each(i, [&](std::uint32_t j, const Vec&, double w, const Vec&) { rho += Wl.rho[j] * Wl.volume[j] * w; });
+    N.fb.for_each(i, [&](std::uint32_t j, const Vec&, double w, const Vec&) { rho += B.rho[j] * B.volume[j] * w; });
     F.rho[i] = rho;
   }
 }
@@ -131,10 +118,8 @@ void equation_of_state(const Models& M, FluidParticles& F) {
 
 // Adami, Hu & Adams 2012, Eqs. (27)-(28): p_w = [sum_f p_f W + (g - a_w) . sum_f rho_f (x_w - x_f) W] / sum_f W,
 // and the no-slip ghost velocity v_g = 2 v_w - sum_f v_f W / sum_f W.
-template <class K>
-void extrapolate_ghosts(const K& W, const Models& M, const FluidParticles& F, const CellList& fluid_cells,
-                        SolidParticles& s, std::vector<double>& shepard) {
-  const double R = M.support;
+void extrapolate_ghosts(const Models& M, const FluidParticles& F, const PairList& to_fluid, SolidParticles& s,
+                        std::vector<double>& shepard) {
   const std::int64_t n = static_cast<std::int64_t>(s.size());
   shepard.resize(s.size());
   const double p_floor = M.eos.negative == NegativePressure::clamp ? 0.0 : -0.5 * M.eos.kappa();
@@ -142,8 +127,7 @@ void extrapolate_ghosts(const K& W, const Models& M, const FluidParticles& F, co
   for (std::int64_t k = 0; k < n; ++k) {
     double sw = 0.0, sp = 0.0;
     Vec srr = Vec::Zero(), sv = Vec::Zero();
-    fluid_cells.for_each_neighbour(s.x[k], R, [&](std::uint32_t j, const Vec& xkj, double r) {
-      const double w = W.W(r);
+    to_fluid.for_each(k, [&](std::uint32_t j, const Vec& xkj, double w, const Vec&) {
       sw += w;
       sp += F.p[j] * w;
       srr += (F.rho[j] * w) * xkj;
@@ -166,68 +150,62 @@ void extrapolate_ghosts(const K& W, const Models& M, const FluidParticles& F, co
 // Eq. (18), grad v_i = sum_j V_j (v_j - v_i) (x) grad_i W (exact for linear fields on a full
 // support, since sum_j V_j (x_j - x_i) (x) grad_i W = I), then tau = mu (grad v + grad v^T) = 2 mu D, the Newtonian stress (the paper's Eq. (13) carries a
 // factor 1/2 that would halve the viscosity; see docs/method.md).
-template <class K>
-void fluid_stress(const K& W, const Models& M, State& S, const Neighbours& N) {
+void fluid_stress(const Models& M, State& S, const Neighbours& N) {
   auto& F = S.fluid;
   const auto& Wl = S.walls;
   const auto& B = S.body_particles;
-  const double R = M.support;
   const std::int64_t n = static_cast<std::int64_t>(F.size());
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     Mat G = Mat::Zero();
     const Vec vi = F.v[i];
-    N.fluid.for_each_neighbour(F.x[i], R, [&](std::uint32_t j, const Vec& xij, double r) {
-      G += ((F.m[j] / F.rho[j]) * (F.v[j] - vi)) * grad_W(W, xij, r).transpose();
+    N.ff.for_each(i, [&](std::uint32_t j, const Vec&, double, const Vec& gw) {
+      G += ((F.m[j] / F.rho[j]) * (F.v[j] - vi)) * gw.transpose();
     });
-    N.walls.for_each_neighbour(F.x[i], R, [&](std::uint32_t j, const Vec& xij, double r) {
-      G += (Wl.volume[j] * (Wl.v_ghost[j] - vi)) * grad_W(W, xij, r).transpose();
+    N.fw.for_each(i, [&](std::uint32_t j, const Vec&, double, const Vec& gw) {
+      G += (Wl.volume[j] * (Wl.v_ghost[j] - vi)) * gw.transpose();
     });
-    N.bodies.for_each_neighbour(F.x[i], R, [&](std::uint32_t j, const Vec& xij, double r) {
-      G += (B.volume[j] * (B.v_ghost[j] - vi)) * grad_W(W, xij, r).transpose();
+    N.fb.for_each(i, [&](std::uint32_t j, const Vec&, double, const Vec& gw) {
+      G += (B.volume[j] * (B.v_ghost[j] - vi)) * gw.transpose();
     });
     F.tau[i] = M.mu * (G + G.transpose());
   }
 }
 
 // Solid stress: the Shepard average of the fluid stress around the solid particle.
-template <class K>
-void extrapolate_stress(const K& W, const Models& M, const FluidParticles& F, const CellList& fluid_cells,
-                        SolidParticles& s, const std::vector<double>& shepard) {
-  const double R = M.support;
+void extrapolate_stress(const FluidParticles& F, const PairList& to_fluid, SolidParticles& s,
+                        const std::vector<double>& shepard) {
   const std::int64_t n = static_cast<std::int64_t>(s.size());
 #pragma omp parallel for schedule(static)
   for (std::int64_t k = 0; k < n; ++k) {
     Mat t = Mat::Zero();
-    fluid_cells.for_each_neighbour(s.x[k], R, [&](std::uint32_t j, const Vec&, double r) { t += W.W(r) * F.tau[j]; });
+    to_fluid.for_each(k, [&](std::uint32_t j, const Vec&, double w, const Vec&) { t += w * F.tau[j]; });
     s.tau[k] = shepard[k] > 0.0 ? Mat(t / shepard[k]) : Mat::Zero();
   }
 }
 
-template <class K>
-void fluid_rates(const K& W, const Models& M, State& S, const Neighbours& N) {
+void fluid_rates(const Models& M, State& S, const Neighbours& N) {
   auto& F = S.fluid;
   const auto& Wl = S.walls;
   const auto& B = S.body_particles;
-  const double R = M.support;
   const std::int64_t n = static_cast<std::int64_t>(F.size());
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     const Side si{F.m[i], F.rho[i], F.p[i], F.tau[i], F.v[i], F.v[i]};
     Vec a = M.gravity;
-    N.fluid.for_each_neighbour(F.x[i], R, [&](std::uint32_t j, const Vec& xij, double r) {
+    N.ff.for_each(i, [&](std::uint32_t j, const Vec& xij, double, const Vec& gw) {
       if (j == static_cast<std::uint32_t>(i)) return;
       const Side sj{F.m[j], F.rho[j], F.p[j], F.tau[j], F.v[j], F.v[j]};
-      a += pair_acceleration(W, M, si, sj, xij, r);
+      a += pair_acceleration(M, si, sj, xij, gw);
     });
     auto ghost = [&](const SolidParticles& s) {
-      return [&](std::uint32_t j, const Vec& xij, double r) {
+      return [&](std::uint32_t j, const Vec& xij, double, const Vec& gw) {
         const Side sj{s.rho[j] * s.volume[j], s.rho[j], s.p[j], s.tau[j], s.v[j], s.v_ghost[j]};
-        a += pair_acceleration(W, M, si, sj, xij, r);
+        a += pair_acceleration(M, si, sj, xij, gw);
       };
     };
-    N.walls.for_each_neighbour(F.x[i], R, ghost(Wl));
-    N.bodies.for_each_neighbour(F.x[i], R, ghost(B));
+    N.fw.for_each(i, ghost(Wl));
+    N.fb.for_each(i, ghost(B));
     F.a[i] = a;
   }
 }
@@ -235,30 +213,28 @@ void fluid_rates(const K& W, const Models& M, State& S, const Neighbours& N) {
 // Continuity with diffusion: D_i at the new positions with the half-step velocities, then
 // rho^{n+1} = rho^n + dt D_i. Density is drifted like position (leapfrog), which keeps the
 // acoustic system stable up to the usual CFL bound.
-template <class K>
-void continuity_density(const K& W, const Models& M, State& S, const Neighbours& N, double dt) {
+void continuity_density(const Models& M, State& S, const Neighbours& N, double dt) {
   auto& F = S.fluid;
   const auto& Wl = S.walls;
   const auto& B = S.body_particles;
-  const double R = M.support;
   const std::int64_t n = static_cast<std::int64_t>(F.size());
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     const Side si{F.m[i], F.rho[i], F.p[i], F.tau[i], F.v[i], F.v[i]};
     double d = 0.0;
-    N.fluid.for_each_neighbour(F.x[i], R, [&](std::uint32_t j, const Vec& xij, double r) {
+    N.ff.for_each(i, [&](std::uint32_t j, const Vec& xij, double, const Vec& gw) {
       if (j == static_cast<std::uint32_t>(i)) return;
       const Side sj{F.m[j], F.rho[j], F.p[j], F.tau[j], F.v[j], F.v[j]};
-      d += pair_density_rate(W, M, si, sj, xij, r, F.grad_rho[i], F.grad_rho[j]);
+      d += pair_density_rate(M, si, sj, xij, gw, F.grad_rho[i], F.grad_rho[j]);
     });
     auto ghost = [&](const SolidParticles& s) {
-      return [&](std::uint32_t j, const Vec& xij, double r) {
+      return [&](std::uint32_t j, const Vec& xij, double, const Vec& gw) {
         const Side sj{s.rho[j] * s.volume[j], s.rho[j], s.p[j], s.tau[j], s.v[j], s.v_ghost[j]};
-        d += pair_density_rate(W, M, si, sj, xij, r, F.grad_rho[i], F.grad_rho[i]);
+        d += pair_density_rate(M, si, sj, xij, gw, F.grad_rho[i], F.grad_rho[i]);
       };
     };
-    N.walls.for_each_neighbour(F.x[i], R, ghost(Wl));
-    N.bodies.for_each_neighbour(F.x[i], R, ghost(B));
+    N.fw.for_each(i, ghost(Wl));
+    N.fb.for_each(i, ghost(B));
     F.drho[i] = d;
   }
 #pragma omp parallel for schedule(static)
@@ -267,20 +243,17 @@ void continuity_density(const K& W, const Models& M, State& S, const Neighbours&
 
 // Paper, section 5: a solid particle feels the fluid-force sums over real fluid neighbours only;
 // the pair term is the fluid's own, so the coupling is exactly action-reaction.
-template <class K>
-void body_particle_forces(const K& W, const Models& M, State& S, const Neighbours& N) {
+void body_particle_forces(const Models& M, State& S, const Neighbours& N) {
   const auto& F = S.fluid;
   auto& B = S.body_particles;
-  const double R = M.support;
   const std::int64_t n = static_cast<std::int64_t>(B.size());
 #pragma omp parallel for schedule(static)
   for (std::int64_t k = 0; k < n; ++k) {
     const Side sk{B.rho[k] * B.volume[k], B.rho[k], B.p[k], B.tau[k], B.v[k], B.v_ghost[k]};
     Vec f = Vec::Zero();
-    N.fluid.for_each_neighbour(B.x[k], R, [&](std::uint32_t j, const Vec& xkj, double r) {
+    N.bf.for_each(k, [&](std::uint32_t j, const Vec& xkj, double, const Vec& gkj) {
       const Side sj{F.m[j], F.rho[j], F.p[j], F.tau[j], F.v[j], F.v[j]};
-      const Vec xjk = -xkj;
-      f -= F.m[j] * pair_acceleration(W, M, sj, sk, xjk, r);
+      f -= F.m[j] * pair_acceleration(M, sj, sk, Vec(-xkj), Vec(-gkj));
     });
     B.force[k] = f;
   }
@@ -291,7 +264,7 @@ void body_particle_forces(const K& W, const Models& M, State& S, const Neighbour
 void contact_forces(const Models& M, State& S, const Neighbours& N, std::vector<Vec>& contact) {
   auto& B = S.body_particles;
   const auto& Wl = S.walls;
-  const double d0 = M.dx;
+  const double d0 = M.contact.distance * M.dx;
   const double e = M.contact.restitution;
   const double zeta = -std::log(e) / std::sqrt(std::numbers::pi * std::numbers::pi + std::log(e) * std::log(e));
   const double mu_f = M.contact.friction;
@@ -325,25 +298,24 @@ void contact_forces(const Models& M, State& S, const Neighbours& N, std::vector<
   }
 }
 
-template <class K>
-void evaluate_with(const K& W, const Models& M, State& S, Neighbours& N, Scratch& X, double dt) {
+void evaluate_passes(const Models& M, State& S, Neighbours& N, Scratch& X, double dt) {
   if (M.numerics.density == DensityModel::summation) {
-    density_summation(W, M, S, N);
+    density_summation(M, S, N);
   } else {
     if (M.numerics.diffusion == DensityDiffusion::antuono2010 && M.numerics.density_diffusion > 0.0)
-      density_gradient(W, M, S, N);
-    continuity_density(W, M, S, N, dt);
+      density_gradient(M, S, N);
+    continuity_density(M, S, N, dt);
   }
   equation_of_state(M, S.fluid);
-  extrapolate_ghosts(W, M, S.fluid, N.fluid, S.walls, X.shepard_walls);
-  extrapolate_ghosts(W, M, S.fluid, N.fluid, S.body_particles, X.shepard_bodies);
+  extrapolate_ghosts(M, S.fluid, N.wf, S.walls, X.shepard_walls);
+  extrapolate_ghosts(M, S.fluid, N.bf, S.body_particles, X.shepard_bodies);
   if (M.numerics.viscosity == ViscosityModel::full_stress) {
-    fluid_stress(W, M, S, N);
-    extrapolate_stress(W, M, S.fluid, N.fluid, S.walls, X.shepard_walls);
-    extrapolate_stress(W, M, S.fluid, N.fluid, S.body_particles, X.shepard_bodies);
+    fluid_stress(M, S, N);
+    extrapolate_stress(S.fluid, N.wf, S.walls, X.shepard_walls);
+    extrapolate_stress(S.fluid, N.bf, S.body_particles, X.shepard_bodies);
   }
-  fluid_rates(W, M, S, N);
-  body_particle_forces(W, M, S, N);
+  fluid_rates(M, S, N);
+  body_particle_forces(M, S, N);
   contact_forces(M, S, N, X.contact);
   for (auto& b : S.bodies) {
     gather_body_load(b, S.body_particles, X.contact);
@@ -361,18 +333,27 @@ void evaluate_with(const K& W, const Models& M, State& S, Neighbours& N, Scratch
 
 double contact_stiffness(const Models& M, double particle_mass) {
   if (M.contact.stiffness > 0.0) return M.contact.stiffness;
-  return 0.1 * particle_mass * (M.eos.c_s / M.h) * (M.eos.c_s / M.h);
+  return particle_mass * (M.eos.c_s / M.h) * (M.eos.c_s / M.h);
 }
 
 void build_neighbours(const Models& M, const Domain& D, const State& S, Neighbours& N) {
   N.fluid.build(D, M.support, S.fluid.x);
   N.walls.build(D, M.support, S.walls.x);
   N.bodies.build(D, M.support, S.body_particles.x);
+  std::visit(
+      [&](const auto& W) {
+        N.ff.build(W, N.fluid, S.fluid.x, M.support, false);
+        N.fw.build(W, N.walls, S.fluid.x, M.support, false);
+        N.fb.build(W, N.bodies, S.fluid.x, M.support, false);
+        N.wf.build(W, N.fluid, S.walls.x, M.support, false);
+        N.bf.build(W, N.fluid, S.body_particles.x, M.support, false);
+      },
+      M.kernel);
 }
 
 void evaluate(const Models& M, const Domain& D, State& S, Neighbours& N, Scratch& X, double dt) {
   build_neighbours(M, D, S, N);
-  std::visit([&](const auto& W) { evaluate_with(W, M, S, N, X, dt); }, M.kernel);
+  evaluate_passes(M, S, N, X, dt);
 }
 
 double stable_time_step(const Models& M, const State& S) {

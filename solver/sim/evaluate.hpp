@@ -9,13 +9,17 @@
 
 #include "core/domain.hpp"
 #include "neighbours/cell_list.hpp"
+#include "neighbours/pair_list.hpp"
 #include "sim/models.hpp"
 #include "sim/state.hpp"
 
 namespace particula {
 
+// Cell lists of each set, and the pair lists every pass reads: fluid-fluid, fluid-wall,
+// fluid-body (fluid queries) and wall-fluid, body-fluid (solid queries).
 struct Neighbours {
   CellList fluid, walls, bodies;
+  PairList ff, fw, fb, wf, bf;
 };
 
 struct Scratch {
@@ -32,8 +36,8 @@ void evaluate(const Models& models, const Domain& domain, State& state, Neighbou
 // The largest step the CFL, viscous, force and contact limits allow.
 double stable_time_step(const Models& models, const State& state);
 
-// The contact stiffness per particle pair: the case's value, or 0.1 m (c_s/h)^2, which makes the
-// contact oscillation of one particle slower than the acoustic time step by a factor ~3/CFL.
+// The contact stiffness per particle pair: the case's value, or m (c_s/h)^2, which makes the
+// contact frequency of one particle c_s/h: resolved by the acoustic step (omega dt = CFL).
 double contact_stiffness(const Models& models, double particle_mass);
 
 }  // namespace particula

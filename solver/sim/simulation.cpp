@@ -49,9 +49,10 @@ void Simulation::step(double dt_limit) {
     F.x[i] = domain_.wrap(F.x[i] + dt * F.v[i]);
   }
   for (auto& b : state_.bodies) {
-    if (b.fixed) continue;
-    b.V += half * b.A;
-    b.omega += half * b.alpha;
+    if (!b.fixed) {
+      b.V += half * b.A;
+      b.omega += half * b.alpha;
+    }
     b.X += dt * b.V;
     b.theta += dt * b.omega;
     place_body_particles(b, state_.body_particles);

@@ -7,6 +7,7 @@ set(PARTICULA_UNIT_TESTS
   test_rigid_body
   test_determinism
   test_case_errors
+  test_serve_messages
 )
 foreach(t ${PARTICULA_UNIT_TESTS})
   add_executable(${t} ${t}.cpp)
@@ -16,3 +17,7 @@ foreach(t ${PARTICULA_UNIT_TESTS})
   add_test(NAME unit.${t} COMMAND ${t})
   set_tests_properties(unit.${t} PROPERTIES LABELS unit)
 endforeach()
+# The live viewer's message validator, HTTP rules and frame encoder (solver/serve).
+if(TARGET test_serve_messages)
+  target_link_libraries(test_serve_messages PRIVATE particula_serve)
+endif()

@@ -172,25 +172,36 @@ double body_final_spin(MeasureInput& in) {
   return std::abs(w.back()) * L / std::sqrt(g * L);
 }
 
-// |mean vertical contact force - (rho_s - rho) g A| / ((rho_s - rho) g A) over the window.
+// |mean vertical contact force - expected| / expected over the window. Expected, model
+// "apparent_weight": (rho_s - rho) g A (fluid pressure all round, a film under the body);
+// model "sealed": rho_s g A + rho g (surface - y_top) B (no fluid under the body: the weight plus
+// the hydrostatic load on its top face). Args: body, window, model, surface (sealed).
 double contact_force_error(MeasureInput& in) {
   const std::string name = in.args.text("body", "box");
   const BodySpec& b = body_spec(in, name);
   const Window w = read_window(in.args);
+  const std::string model = in.args.choice("model", "apparent_weight", {"apparent_weight", "sealed"});
   const RunOutput& run = in.run();
   const double A = body_width(b) * body_height(b);
-  const double apparent = (b.density - run.config().fluid.rho0) * run.config().gravity.norm() * A;
-  const auto t = run.column("time"), f = run.column(name + ".contact_fy");
-  double sum = 0.0;
+  const double rho = run.config().fluid.rho0, g = run.config().gravity.norm();
+  const auto t = run.column("time"), f = run.column(name + ".contact_fy"), y = run.column(name + ".y");
+  double surface = 0.0;
+  if (model == "sealed") surface = in.args.number("surface", Range::positive());
+  auto expected_at = [&](std::size_t k) {
+    if (model == "apparent_weight") return (b.density - rho) * g * A;
+    const double y_top = y[k] + 0.5 * body_height(b);
+    return b.density * g * A + rho * g * (surface - y_top) * body_width(b);
+  };
+  double sum = 0.0, expected = 0.0;
   int n = 0;
   std::vector<std::vector<double>> rows;
   for (std::size_t k = 0; k < t.size(); ++k) {
-    rows.push_back({t[k], f[k] / apparent});
-    if (w.contains(t[k])) { sum += f[k]; ++n; }
+    rows.push_back({t[k], f[k], expected_at(k)});
+    if (w.contains(t[k])) { sum += f[k]; expected += expected_at(k); ++n; }
   }
   if (n == 0) in.args.fail("window", "no samples in the window");
-  in.emit({"time", "contact_force_over_apparent_weight"}, rows);
-  return std::abs(sum / n - apparent) / apparent;
+  in.emit({"time", "contact_fy", "expected"}, rows);
+  return std::abs(sum / n - expected / n) / (expected / n);
 }
 
 // The largest sinking speed in the window over the terminal-speed estimate
