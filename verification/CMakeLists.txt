@@ -15,4 +15,36 @@ target_include_directories(particula_verify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} $
 target_link_libraries(particula_verify PUBLIC particula_solver particula_analytic)
 target_compile_definitions(particula_verify PRIVATE PARTICULA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
+# The report (particula report): plot data from the verify output, gnuplot scripts in scripts/plot.
+add_library(particula_report STATIC
+  report/report_data.cpp
+  report/report_extract.cpp
+  report/report_table.cpp
+  report/gnuplot.cpp
+  report/report_case.cpp
+  report/report_command.cpp
+)
+target_include_directories(particula_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CLI11_INCLUDE_DIR})
+target_link_libraries(particula_report PUBLIC particula_verify particula_solver)
+target_compile_definitions(particula_report PRIVATE PARTICULA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
 add_subdirectory(tests)
+
+# Every catalogue case as a ctest test: the quick level (label `verification`, run by CI) and the
+# full level (label `full`, for the report; not run by CI).
+file(GLOB PARTICULA_CASES ${CMAKE_CURRENT_SOURCE_DIR}/cases/*.toml)
+foreach(case_file ${PARTICULA_CASES})
+  get_filename_component(case ${case_file} NAME_WE)
+  add_test(NAME verification.${case}
+    COMMAND particula verify ${case} --level quick --out ${CMAKE_BINARY_DIR}/verify)
+  set_tests_properties(verification.${case} PROPERTIES LABELS verification TIMEOUT 1200)
+  add_test(NAME full.${case}
+    COMMAND particula verify ${case} --level full --out ${CMAKE_BINARY_DIR}/verify)
+  set_tests_properties(full.${case} PROPERTIES LABELS full TIMEOUT 36000)
+endforeach()
+
+# The report (label `report`): a small dam-break verify run, its report, and a check that every
+# expected PDF / PNG / GIF exists and is valid (scripts/test-report).
+add_test(NAME report.quick
+  COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/test-report $<TARGET_FILE:particula> ${CMAKE_BINARY_DIR}/report_test)
+set_tests_properties(report.quick PROPERTIES LABELS report TIMEOUT 600)

@@ -15,6 +15,7 @@ namespace particula {
 namespace {
 struct VerifyArgs {
   std::vector<std::string> cases;
+  std::vector<std::string> sets;
   std::string level = "quick";
   std::string out = "out/verify";
   std::string catalogue = PARTICULA_SOURCE_DIR "/verification/cases";
@@ -46,6 +47,7 @@ void add_verify_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--threads", a->threads, "OpenMP threads (0: the runtime's default)")->check(CLI::Range(0, 1024));
   cmd->add_option("--catalogue", a->catalogue, "Folder of case files")->capture_default_str();
   cmd->add_option("--reference", a->reference, "Folder of cited reference data")->capture_default_str();
+  cmd->add_option("--set", a->sets, "Override a case key in every run, e.g. --set numerics.artificial_alpha=0.02");
   cmd->add_flag("--list", a->list, "List the catalogue, one line per case");
   cmd->add_flag("--reuse", a->reuse, "Keep runs that finished earlier with the same input");
   cmd->callback([a, &exit_code]() {
@@ -64,9 +66,11 @@ void add_verify_command(CLI::App& app, int& exit_code) {
     o.out = std::filesystem::path(a->out) / a->level;
     o.reference_dir = a->reference;
     o.reuse = a->reuse;
+    o.extra_overrides = a->sets;
     std::vector<verify::CheckResult> all;
     for (const auto& c : cases) {
       const auto r = verify::verify_case(c, o);
+      verify::write_results(o.out / c.name, r);
       all.insert(all.end(), r.begin(), r.end());
     }
     verify::print_table(all);
