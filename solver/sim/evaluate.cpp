@@ -40,8 +40,10 @@ inline Vec pair_acceleration(const Models& M, const Side& i, const Side& j, cons
     case ViscosityModel::none: break;
   }
   if (M.numerics.alpha > 0.0 || M.numerics.beta > 0.0) {
-    // Monaghan 1992: Pi_ij = (-alpha c mu_ij + beta mu_ij^2)/rho_bar for approaching pairs
-    const double vx = (i.v_visc - j.v_visc).dot(xij);
+    // Monaghan 1992: Pi_ij = (-alpha c mu_ij + beta mu_ij^2)/rho_bar for approaching pairs. With a
+    // solid it sees the solid's own velocity: a stabiliser against interpenetration, not a wall
+    // friction (the no-slip ghost velocity would make it one).
+    const double vx = (i.v - j.v).dot(xij);
     if (vx < 0.0) {
       const double mu_ij = M.h * vx / (r2 + eta2);
       const double rho_bar = 0.5 * (i.rho + j.rho);

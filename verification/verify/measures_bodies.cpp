@@ -99,10 +99,17 @@ double heave_decay(MeasureInput& in) {
   return b / a;
 }
 
-// The most fluid particles found inside the body's shape (in its current pose) in any snapshot.
+// The most fluid particles found inside the body (in its current pose) in any snapshot. A
+// rectangle is shrunk by `margin` dx on every side (default 0.5: the hull of its particle
+// centres), so a fluid particle pressed against the surface does not count.
 double fluid_inside_body(MeasureInput& in) {
   const std::string name = in.args.text("body", "box");
-  const BodySpec& b = body_spec(in, name);
+  BodySpec b = body_spec(in, name);
+  const double margin = in.args.number("margin", 0.5, Range::closed(0.0, 2.0)) * in.run().dx();
+  if (b.shape.kind == ShapeKind::rectangle) {
+    b.shape.lo += Vec::Constant(margin);
+    b.shape.hi -= Vec::Constant(margin);
+  }
   const RunOutput& run = in.run();
   const auto t = run.column("time");
   const auto X = run.column(name + ".x"), Y = run.column(name + ".y"), th = run.column(name + ".theta");

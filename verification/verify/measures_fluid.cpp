@@ -19,31 +19,55 @@ double g_of(const Case& c) { return c.gravity.norm(); }
 }  // namespace
 
 // |p - rho0 g (H - y)| / (rho0 g H) over the fluid particles inside a box, over the snapshots in
-// a time window: statistic "rms" or "max". Args: window, lo, hi (the interior box), surface (H).
+// a time window: statistic "rms" or "max". Args: window, lo, hi (the interior box), surface (H),
+// mean_field (default false): compare instead the pressure averaged over the window in cells of
+// 2 dx (the mean state, with sloshing and acoustic oscillations averaged out).
 double hydrostatic_pressure_error(MeasureInput& in) {
   const Window w = read_window(in.args);
   const Box box = read_box(in.args);
   const double H = in.args.number("surface", Range::positive());
   const std::string stat = in.args.choice("statistic", "rms", {"rms", "max"});
+  const bool mean_field = in.args.boolean("mean_field", false);
   const RunOutput& run = in.run();
   const double rho0 = run.config().fluid.rho0, g = g_of(run.config());
+  const double cell = 2.0 * run.dx();
+  const int nx = std::max(1, static_cast<int>(std::floor((box.hi.x() - box.lo.x()) / cell)));
+  const int ny = std::max(1, static_cast<int>(std::floor((box.hi.y() - box.lo.y()) / cell)));
+  std::vector<double> cell_p(static_cast<std::size_t>(nx * ny), 0.0), cell_y(cell_p.size(), 0.0);
+  std::vector<int> cell_n(cell_p.size(), 0);
   double sum2 = 0.0, worst = 0.0;
   std::size_t n = 0;
   std::vector<std::vector<double>> profile;  // y, p/(rho g H), exact, for the last snapshot in the window
+  auto add = [&](double y, double p) {
+    const double exact = analytic::hydrostatic_pressure(rho0, g, H, y);
+    const double e = std::abs(p - exact) / (rho0 * g * H);
+    sum2 += e * e;
+    worst = std::max(worst, e);
+    ++n;
+  };
   for (std::size_t k = 0; k < run.snapshot_count(); ++k) {
     if (!w.contains(run.snapshot_time(k))) continue;
     const Snapshot& s = run.snapshot(k);
     profile.clear();
     for (std::size_t i = 0; i < s.x.size(); ++i) {
       if (!box.contains(s.x[i])) continue;
-      const double exact = analytic::hydrostatic_pressure(rho0, g, H, s.x[i].y());
-      const double e = std::abs(s.p[i] - exact) / (rho0 * g * H);
-      sum2 += e * e;
-      worst = std::max(worst, e);
-      ++n;
-      profile.push_back({s.x[i].y() / H, s.p[i] / (rho0 * g * H), exact / (rho0 * g * H)});
+      profile.push_back({s.x[i].y() / H, s.p[i] / (rho0 * g * H),
+                         analytic::hydrostatic_pressure(rho0, g, H, s.x[i].y()) / (rho0 * g * H)});
+      if (!mean_field) {
+        add(s.x[i].y(), s.p[i]);
+        continue;
+      }
+      const int cx = std::min(nx - 1, static_cast<int>((s.x[i].x() - box.lo.x()) / cell));
+      const int cy = std::min(ny - 1, static_cast<int>((s.x[i].y() - box.lo.y()) / cell));
+      const std::size_t c = static_cast<std::size_t>(cy * nx + cx);
+      cell_p[c] += s.p[i];
+      cell_y[c] += s.x[i].y();
+      ++cell_n[c];
     }
   }
+  if (mean_field)
+    for (std::size_t c = 0; c < cell_p.size(); ++c)
+      if (cell_n[c] > 0) add(cell_y[c] / cell_n[c], cell_p[c] / cell_n[c]);
   if (n == 0) in.args.fail("lo", "no fluid particle inside the box during the window");
   in.emit({"y_over_H", "p_over_rho_g_H", "exact"}, profile);
   return stat == "rms" ? std::sqrt(sum2 / n) : worst;

@@ -1,0 +1,260 @@
+#include "report/report_command.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <set>
+
+#include "cli/exit_codes.hpp"
+#include "report/gnuplot.hpp"
+#include "report/report_case.hpp"
+#include "report/report_data.hpp"
+#include "report/report_table.hpp"
+#include "version.hpp"
+
+namespace particula {
+
+namespace {
+
+struct ReportArgs {
+  std::vector<std::string> cases;
+  std::string level = "quick";
+  std::string from = "out/verify";
+  std::string out = "reports";
+  std::string reference = PARTICULA_SOURCE_DIR "/reference";
+  std::string scripts = PARTICULA_SOURCE_DIR "/scripts/plot";
+  std::string gnuplot = "gnuplot";
+  std::vector<std::string> animate{"dam_break", "falling_rectangle"};
+  bool no_animate = false;
+  int threads = 0;
+  int panels = 6;
+};
+
+std::string now_text() {
+  const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  char buf[64];
+  std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M %Z", std::localtime(&t));
+  return buf;
+}
+
+std::string joined(const std::set<std::string>& s) {
+  std::string o;
+  for (const auto& x : s) o += (o.empty() ? "" : ", ") + x;
+  return o;
+}
+
+// The case names: those asked for, else every case of the level's results (in order), else every
+// case folder with a results table of its own.
+std::vector<std::string> case_names(const ReportArgs& a, const report::fs::path& level_dir,
+                                    const std::vector<report::ResultRow>& all) {
+  if (!a.cases.empty()) return a.cases;
+  std::vector<std::string> names;
+  for (const auto& r : all)
+    if (std::find(names.begin(), names.end(), r.case_name) == names.end()) names.push_back(r.case_name);
+  if (names.empty() && report::fs::is_directory(level_dir)) {
+    for (const auto& e : report::fs::directory_iterator(level_dir))
+      if (e.is_directory() && report::fs::exists(e.path() / "results.csv")) names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+  }
+  return names;
+}
+
+struct Summary {
+  std::string name, description, variant, resolutions, error;
+  std::size_t checks = 0, passed = 0;
+  std::vector<report::ResultRow> failed;
+};
+
+std::vector<report::fs::path> summary_pages(const std::vector<Summary>& cases, const ReportArgs& a,
+                                            const report::fs::path& out, const report::Gnuplot& g,
+                                            const std::string& stamp, const std::string& footer) {
+  using namespace report;
+  std::vector<fs::path> pages;
+  const fs::path dir = out / "summary";
+  fs::remove_all(dir / "pages");
+  std::size_t checks = 0, passed = 0;
+  for (const auto& c : cases) { checks += c.checks; passed += c.passed; }
+  TableWriter t({{"case", 0.02, 20, false, 0.14},
+                 {"description", 0.165, 42, false, 0.27},
+                 {"variant (kernel / viscosity / density)", 0.445, 26, false, 0.17},
+                 {"resolutions dx [m]", 0.625, 20, false, 0.13},
+                 {"checks", 0.76, 8, true, 0.045},
+                 {"pass", 0.815, 8, true, 0.045},
+                 {"fail", 0.87, 8, true, 0.045},
+                 {"result", 0.935, 8, false, 0.05}},
+                TableLayout{0.84, 0.06, 0.024, 0.008});
+  for (const auto& c : cases) {
+    const bool ok = c.error.empty() && c.passed == c.checks;
+    t.add_row({{c.name, CellStyle::bold},
+               {c.error.empty() ? c.description : "report failed: " + c.error, c.error.empty() ? CellStyle::text : CellStyle::fail},
+               {c.variant},
+               {c.resolutions},
+               {std::to_string(c.checks)},
+               {std::to_string(c.passed)},
+               {std::to_string(c.checks - c.passed), c.checks == c.passed ? CellStyle::text : CellStyle::fail},
+               {ok ? "PASS" : "FAIL", ok ? CellStyle::pass : CellStyle::fail}});
+  }
+  t.add_row({{"all cases", CellStyle::bold}, {}, {}, {}, {std::to_string(checks), CellStyle::bold},
+             {std::to_string(passed), CellStyle::bold}, {std::to_string(checks - passed), CellStyle::bold},
+             {passed == checks ? "PASS" : "FAIL", passed == checks ? CellStyle::pass : CellStyle::fail}});
+  int page = 0;
+  auto render = [&](const fs::path& file, const std::string& title, const std::string& name, double font) {
+    PlotVars v;
+    v.text("file", file.string()).text("title", title).text("sub", stamp).text("footer", footer).number("tfont", font);
+    g.plot("table.gp", v, dir / name, {"png"});
+    char n[16];
+    std::snprintf(n, sizeof n, "%02d_", ++page);
+    for (const auto& f : g.plot("table.gp", v, dir / "pages" / (n + name), {"pdf"})) pages.push_back(f);
+  };
+  const auto files = t.write(dir / "data" / "summary");
+  for (std::size_t k = 0; k < files.size(); ++k)
+    render(files[k], "Particula verification report: level " + a.level, "summary" + (k ? "_" + std::to_string(k + 1) : ""), 10);
+  // The failed checks, one row each.
+  TableWriter f({{"case", 0.02, 22, false, 0.13},
+                 {"check", 0.155, 44, false, 0.27},
+                 {"measured", 0.43, 12, true, 0.07},
+                 {"tolerance", 0.515, 13, false, 0.08},
+                 {"the check's reason for its tolerance, or the error", 0.6, 64, false, 0.38}},
+                TableLayout{0.86, 0.06, 0.021, 0.006});
+  std::size_t failed = 0;
+  for (const auto& c : cases)
+    for (const auto& r : c.failed) {
+      ++failed;
+      f.add_row({{c.name},
+                 {r.check},
+                 {r.measured_valid ? num(r.measured) : "n/a", CellStyle::fail},
+                 {(r.metric == "order" ? "order " : "") + std::string(r.compare == ">=" ? "≥ " : "≤ ") + num(r.tolerance)},
+                 {r.error.empty() ? r.reason : "error: " + r.error, r.error.empty() ? CellStyle::text : CellStyle::fail}});
+    }
+  if (failed) {
+    const auto ff = f.write(dir / "data" / "failed");
+    for (std::size_t k = 0; k < ff.size(); ++k)
+      render(ff[k], "Failed checks (" + std::to_string(failed) + ")", "failed" + (k ? "_" + std::to_string(k + 1) : ""), 9);
+  }
+  return pages;
+}
+
+}  // namespace
+
+void add_report_command(CLI::App& app, int& exit_code) {
+  auto a = std::make_shared<ReportArgs>();
+  auto* cmd = app.add_subcommand("report", "Make the verification report (gnuplot figures and PDFs) from `particula verify` output");
+  cmd->add_option("cases", a->cases, "Case names (default: every case of the level's results)");
+  cmd->add_option("--level", a->level, "Resolution level the runs were made at")->capture_default_str();
+  cmd->add_option("--from", a->from, "The folder `particula verify --out` wrote (runs in FROM/LEVEL/CASE)")->capture_default_str();
+  cmd->add_option("--out", a->out, "Report folder: OUT/verification.pdf, OUT/CASE/*.png and CASE.pdf")->capture_default_str();
+  cmd->add_option("--reference", a->reference, "Folder of cited reference data")->capture_default_str();
+  cmd->add_option("--scripts", a->scripts, "Folder of the gnuplot scripts")->capture_default_str();
+  cmd->add_option("--gnuplot", a->gnuplot, "The gnuplot program")->capture_default_str();
+  cmd->add_option("--animate", a->animate, "Cases to animate (GIF of the finest run)")->capture_default_str();
+  cmd->add_flag("--no-animate", a->no_animate, "Make no animation");
+  cmd->add_option("--threads", a->threads, "Thread count the runs used, for the stamp (0: this machine's OpenMP default)")
+      ->check(CLI::Range(0, 1024));
+  cmd->add_option("--panels", a->panels, "Snapshots shown per case")->check(CLI::Range(1, 12))->capture_default_str();
+  cmd->callback([a, &exit_code]() {
+    using namespace report;
+    const fs::path level_dir = fs::path(a->from) / a->level;
+    if (!fs::is_directory(level_dir))
+      throw std::runtime_error(level_dir.string() + ": no verify output (run particula verify --level " + a->level + " --out " +
+                               a->from + " first)");
+    for (const std::string& prog : {a->gnuplot, std::string("pdfunite")})
+      if (!have_program(prog)) throw std::runtime_error("'" + prog + "' not found: the report needs gnuplot and poppler-utils");
+    std::vector<ResultRow> all;
+    if (fs::exists(level_dir / "results.csv")) all = read_results(level_dir / "results.csv");
+    const auto names = case_names(*a, level_dir, all);
+    if (names.empty()) throw std::runtime_error(level_dir.string() + ": no case with results");
+
+    const fs::path out = a->out;
+    fs::create_directories(out);
+    const fs::path log = out / "report.log";
+    fs::remove(log);
+    const Gnuplot g(a->gnuplot, a->scripts, log);
+    const int threads = a->threads > 0 ? a->threads : omp_get_max_threads();
+    const std::string date = now_text();
+
+    // Load every case first: the stamp names the revisions and build types of all runs.
+    std::vector<std::unique_ptr<CaseData>> data;
+    std::vector<Summary> summary;
+    std::set<std::string> revisions, builds;
+    for (const auto& name : names) {
+      Summary s;
+      s.name = name;
+      try {
+        auto c = std::make_unique<CaseData>(load_case_data(level_dir, name, all));
+        revisions.insert(c->revision);
+        builds.insert(c->build_type);
+        s.description = c->description;
+        s.variant = c->kernel + " / " + c->viscosity + " / " + c->density;
+        for (const auto& run : c->runs) s.resolutions += (s.resolutions.empty() ? "" : ", ") + num(run.dx);
+        s.checks = c->results.size();
+        for (const auto& r : c->results) {
+          if (r.pass) ++s.passed;
+          else s.failed.push_back(r);
+        }
+        data.push_back(std::move(c));
+      } catch (const std::exception& e) {
+        s.error = e.what();
+        data.push_back(nullptr);
+      }
+      summary.push_back(s);
+    }
+    const std::string runs_by = "particula " + joined(revisions) + " (" + joined(builds) + ")";
+    const std::string footer = "Particula verification, level " + a->level + "  ·  runs: " + runs_by + "  ·  " + date;
+    const std::string stamp = "runs made by " + runs_by + ";  report by particula " + build_revision() + " (" + build_type() +
+                              ");  " + std::to_string(threads) + " OpenMP threads;  " + date +
+                              "\\nfrom " + level_dir.string() + ";  the variant (kernel / viscosity / density) of each case as its runs' case.resolved.toml gives it";
+
+    ReportOptions o;
+    o.out = out;
+    o.reference_dir = a->reference;
+    o.level = a->level;
+    o.footer = footer;
+    o.snapshot_panels = a->panels;
+    std::vector<CaseReport> reports;
+    bool failed = false;
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      if (!data[k]) {
+        std::fprintf(stderr, "  %s: %s\n", names[k].c_str(), summary[k].error.c_str());
+        failed = true;
+        continue;
+      }
+      std::fprintf(stderr, "  report %s ... ", names[k].c_str());
+      std::fflush(stderr);
+      try {
+        reports.push_back(make_case_report(*data[k], o, g));
+        std::fprintf(stderr, "%zu pages\n", reports.back().pages.size());
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "failed\n    %s\n", e.what());
+        summary[k].error = e.what();
+        failed = true;
+      }
+    }
+    std::vector<fs::path> pages = summary_pages(summary, *a, out, g, stamp, footer);
+    for (const auto& r : reports) pages.insert(pages.end(), r.pages.begin(), r.pages.end());
+    join_pdfs(pages, out / "verification.pdf", log);
+
+    if (!a->no_animate)
+      for (std::size_t k = 0; k < names.size(); ++k) {
+        if (!data[k] || std::find(a->animate.begin(), a->animate.end(), names[k]) == a->animate.end()) continue;
+        const fs::path gif = out / names[k] / (names[k] + ".gif");
+        try {
+          make_animation(*data[k], gif, g);
+          std::printf("animation: %s\n", gif.string().c_str());
+        } catch (const std::exception& e) {
+          std::fprintf(stderr, "  animation of %s failed: %s\n", names[k].c_str(), e.what());
+          failed = true;
+        }
+      }
+    for (const auto& r : reports) std::printf("case report: %s\n", r.pdf.string().c_str());
+    std::printf("report: %s (%zu pages)\n", (out / "verification.pdf").string().c_str(), pages.size());
+    if (failed) exit_code = exit_codes::failure;
+  });
+}
+
+}  // namespace particula

@@ -1,0 +1,296 @@
+#include "report/report_data.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "case/case_parser.hpp"
+
+namespace particula::report {
+
+namespace {
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) throw std::runtime_error(p.string() + ": cannot open");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+double to_number(const std::string& s, bool* valid = nullptr) {
+  if (valid) *valid = false;
+  if (s.empty() || s == "null" || s == "nan") return std::nan("");
+  try {
+    std::size_t used = 0;
+    const double v = std::stod(s, &used);
+    if (valid) *valid = std::isfinite(v);
+    return v;
+  } catch (const std::exception&) {
+    return std::nan("");
+  }
+}
+
+std::vector<double> split_numbers(const std::string& s) {
+  std::vector<double> out;
+  std::string cell;
+  std::istringstream in(s);
+  while (std::getline(in, cell, ';'))
+    if (!cell.empty()) out.push_back(to_number(cell));
+  return out;
+}
+
+const TomlValue* find_key(const TomlValue& t, const std::string& key) {
+  if (!t.is_table()) return nullptr;
+  const auto& table = t.as_table();
+  const auto it = table.find(key);
+  return it == table.end() ? nullptr : &it->second;
+}
+
+double toml_number(const TomlValue& v) {
+  if (v.is_floating()) return v.as_floating();
+  if (v.is_integer()) return static_cast<double>(v.as_integer());
+  throw std::runtime_error("not a number");
+}
+
+std::string toml_text(const TomlValue& root, const std::string& table, const std::string& key) {
+  const TomlValue* t = find_key(root, table);
+  const TomlValue* v = t ? find_key(*t, key) : nullptr;
+  return v && v->is_string() ? v->as_string().str : std::string();
+}
+
+}  // namespace
+
+std::vector<std::vector<std::string>> parse_csv(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::vector<std::string> row;
+  std::string cell;
+  bool quoted = false, any = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') { cell += '"'; ++i; }
+      else if (c == '"') quoted = false;
+      else cell += c;
+      continue;
+    }
+    if (c == '"') { quoted = true; any = true; }
+    else if (c == ',') { row.push_back(cell); cell.clear(); any = true; }
+    else if (c == '\n' || c == '\r') {
+      if (c == '\r' && i + 1 < text.size() && text[i + 1] == '\n') ++i;
+      if (any || !cell.empty()) { row.push_back(cell); rows.push_back(row); }
+      row.clear(); cell.clear(); any = false;
+    } else { cell += c; any = true; }
+  }
+  if (any || !cell.empty()) { row.push_back(cell); rows.push_back(row); }
+  return rows;
+}
+
+std::vector<ResultRow> read_results(const fs::path& csv) {
+  const auto rows = parse_csv(slurp(csv));
+  if (rows.empty()) throw std::runtime_error(csv.string() + ": empty results table");
+  const auto& head = rows.front();
+  auto col = [&](const std::string& name) {
+    const auto it = std::find(head.begin(), head.end(), name);
+    if (it == head.end()) throw std::runtime_error(csv.string() + ": no column '" + name + "'");
+    return static_cast<std::size_t>(it - head.begin());
+  };
+  const std::size_t c_case = col("case"), c_check = col("check"), c_measure = col("measure"), c_metric = col("metric"),
+                    c_measured = col("measured"), c_compare = col("compare"), c_tol = col("tolerance"), c_pass = col("pass"),
+                    c_reason = col("reason"), c_ref = col("reference"), c_dx = col("dx"), c_values = col("values"),
+                    c_error = col("error");
+  std::vector<ResultRow> out;
+  for (std::size_t k = 1; k < rows.size(); ++k) {
+    const auto& r = rows[k];
+    if (r.size() < head.size()) throw std::runtime_error(csv.string() + ": row " + std::to_string(k + 1) + " is short");
+    ResultRow x;
+    x.case_name = r[c_case];
+    x.check = r[c_check];
+    x.measure = r[c_measure];
+    x.metric = r[c_metric];
+    x.measured = to_number(r[c_measured], &x.measured_valid);
+    x.compare = r[c_compare];
+    x.tolerance = to_number(r[c_tol]);
+    x.pass = r[c_pass] == "PASS";
+    x.reason = r[c_reason];
+    x.reference = r[c_ref];
+    x.dx = split_numbers(r[c_dx]);
+    x.values = split_numbers(r[c_values]);
+    x.error = r[c_error];
+    out.push_back(x);
+  }
+  return out;
+}
+
+bool Table::has(const std::string& name) const { return std::find(columns.begin(), columns.end(), name) != columns.end(); }
+
+std::vector<double> Table::column(const std::string& name) const {
+  const auto it = std::find(columns.begin(), columns.end(), name);
+  if (it == columns.end()) throw std::runtime_error("no column '" + name + "'");
+  const std::size_t c = static_cast<std::size_t>(it - columns.begin());
+  std::vector<double> out;
+  out.reserve(rows.size());
+  for (const auto& r : rows) out.push_back(c < r.size() ? r[c] : std::nan(""));
+  return out;
+}
+
+Table read_table(const fs::path& csv) {
+  std::ifstream in(csv);
+  if (!in) throw std::runtime_error(csv.string() + ": cannot open");
+  Table t;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> cells;
+    std::istringstream s(line);
+    std::string c;
+    while (std::getline(s, c, ',')) cells.push_back(c);
+    if (t.columns.empty()) { t.columns = cells; continue; }
+    std::vector<double> row;
+    for (const auto& x : cells) row.push_back(to_number(x));
+    t.rows.push_back(row);
+  }
+  return t;
+}
+
+fs::path Run::measured(const std::string& check) const { return dir / "measured" / (check_id(check) + ".csv"); }
+
+std::vector<fs::path> Run::snapshots() const {
+  std::vector<fs::path> out;
+  const fs::path d = dir / "snapshots";
+  if (!fs::exists(d)) return out;
+  for (const auto& e : fs::directory_iterator(d)) {
+    const std::string n = e.path().filename().string();
+    if (n.rfind("snap_", 0) == 0 && e.path().extension() == ".h5") out.push_back(e.path());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+bool CheckArgs::has(const std::string& key) const { return find_key(table, key) != nullptr; }
+
+std::string CheckArgs::text(const std::string& key, const std::string& fallback) const {
+  const TomlValue* v = find_key(table, key);
+  return v && v->is_string() ? v->as_string().str : fallback;
+}
+
+double CheckArgs::number(const std::string& key, double fallback) const {
+  const TomlValue* v = find_key(table, key);
+  if (!v) return fallback;
+  try { return toml_number(*v); } catch (const std::exception&) { return fallback; }
+}
+
+std::optional<std::pair<double, double>> CheckArgs::pair(const std::string& key) const {
+  const TomlValue* v = find_key(table, key);
+  if (!v || !v->is_array() || v->as_array().size() != 2) return std::nullopt;
+  try {
+    return std::make_pair(toml_number(v->as_array()[0]), toml_number(v->as_array()[1]));
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+const CheckArgs* CaseData::check(const std::string& n) const {
+  for (const auto& c : checks)
+    if (c.name == n) return &c;
+  return nullptr;
+}
+
+const ResultRow* CaseData::result(const std::string& n) const {
+  for (const auto& r : results)
+    if (r.check == n) return &r;
+  return nullptr;
+}
+
+std::string check_id(const std::string& check) {
+  std::string out;
+  for (char c : check) out += (std::isalnum(static_cast<unsigned char>(c)) ? c : '_');
+  return out;
+}
+
+std::string dx_label(double dx) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "dx_%.6g", dx);
+  return buf;
+}
+
+CaseData load_case_data(const fs::path& level_dir, const std::string& name, const std::vector<ResultRow>& all) {
+  CaseData c;
+  c.name = name;
+  c.dir = level_dir / name;
+  if (!fs::is_directory(c.dir)) throw std::runtime_error(c.dir.string() + ": no such case folder (run particula verify first)");
+
+  // Results: the case's own table, else its rows of the level's table.
+  if (fs::exists(c.dir / "results.csv")) c.results = read_results(c.dir / "results.csv");
+  else
+    for (const auto& r : all)
+      if (r.case_name == name) c.results.push_back(r);
+  if (c.results.empty()) throw std::runtime_error(c.dir.string() + ": no results for the case (results.csv)");
+
+  // Runs: the resolutions the results name, else every dx_* folder; coarsest first.
+  std::vector<double> dxs;
+  for (const auto& r : c.results)
+    if (r.dx.size() > dxs.size()) dxs = r.dx;
+  for (double dx : dxs) {
+    const fs::path d = c.dir / dx_label(dx);
+    if (fs::exists(d / "series.csv")) c.runs.push_back({dx, d});
+  }
+  if (c.runs.empty())
+    for (const auto& e : fs::directory_iterator(c.dir)) {
+      const std::string n = e.path().filename().string();
+      if (e.is_directory() && n.rfind("dx_", 0) == 0 && fs::exists(e.path() / "series.csv"))
+        c.runs.push_back({std::stod(n.substr(3)), e.path()});
+    }
+  if (c.runs.empty()) throw std::runtime_error(c.dir.string() + ": no finished run (dx_*/series.csv)");
+  std::sort(c.runs.begin(), c.runs.end(), [](const Run& a, const Run& b) { return a.dx > b.dx; });
+
+  // The finest run's resolved case: header (source, revision, build type), variant, checks.
+  const fs::path resolved = c.finest().dir / "case.resolved.toml";
+  {
+    std::ifstream in(resolved);
+    if (!in) throw std::runtime_error(resolved.string() + ": cannot open");
+    std::string line;
+    for (int k = 0; k < 5 && std::getline(in, line); ++k) {
+      if (line.rfind("# source: ", 0) == 0) c.source = line.substr(10);
+      if (line.rfind("# particula ", 0) == 0) {
+        std::istringstream s(line.substr(12));
+        std::string rev, type;
+        s >> rev >> type;
+        if (!rev.empty()) c.revision = rev;
+        if (type.size() > 2) c.build_type = type.substr(1, type.size() - 2);
+      }
+    }
+  }
+  const TomlValue tree = load_case_tree(resolved.string());
+  c.kernel = toml_text(tree, "numerics", "kernel");
+  c.viscosity = toml_text(tree, "numerics", "viscosity");
+  c.density = toml_text(tree, "numerics", "density");
+  c.description = toml_text(tree, "case", "description");
+  if (const TomlValue* v = find_key(tree, "verify"))
+    if (const TomlValue* checks = find_key(*v, "check"); checks && checks->is_array())
+      for (const auto& t : checks->as_array()) {
+        CheckArgs a;
+        a.table = t;
+        a.name = a.text("name");
+        a.measure = a.text("measure");
+        c.checks.push_back(a);
+      }
+  try {
+    c.config = load_case(resolved.string());
+  } catch (const std::exception&) {
+    // An older resolved file the parser no longer reads: the source with the run's dx.
+    std::ostringstream d;
+    d.precision(17);
+    d << "numerics.dx=" << c.finest().dx;
+    c.config = load_case(c.source, {d.str()});
+  }
+  if (c.description.empty()) c.description = c.config.description;
+  return c;
+}
+
+}  // namespace particula::report
