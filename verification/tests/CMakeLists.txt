@@ -8,6 +8,7 @@ set(PARTICULA_UNIT_TESTS
   test_determinism
   test_case_errors
   test_serve_messages
+  test_blow_up
 )
 foreach(t ${PARTICULA_UNIT_TESTS})
   add_executable(${t} ${t}.cpp)

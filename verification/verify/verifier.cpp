@@ -140,8 +140,9 @@ std::vector<CheckResult> verify_case(const CatalogueCase& c, const VerifyOptions
         r.measured = evaluate(runs.size() - 1);
       } else {
         for (std::size_t k = 0; k < runs.size(); ++k) {
+          const double v = evaluate(k);
           r.dx.push_back(runs[k].dx());
-          r.values.push_back(evaluate(k));
+          r.values.push_back(v);
         }
         if (spec.metric == "finest") r.measured = r.values.back();
         else if (spec.metric == "each") {
