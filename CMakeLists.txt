@@ -29,6 +29,13 @@ endif()
 
 add_compile_options(-Wall -Wextra)
 
+# AddressSanitizer + UndefinedBehaviorSanitizer for every target (scripts/test-sanitizers).
+option(PARTICULA_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(PARTICULA_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 enable_testing()
 add_subdirectory(verification/analytic)
 add_subdirectory(solver)

@@ -41,4 +41,4 @@ add_executable(particula
   cli/serve_command.cpp
 )
 target_include_directories(particula PRIVATE ${CLI11_INCLUDE_DIR})
-target_link_libraries(particula PRIVATE particula_solver particula_verify particula_serve)
+target_link_libraries(particula PRIVATE particula_solver particula_verify particula_report particula_serve)

@@ -72,7 +72,8 @@ struct FluidProperties {
   double gamma = 7.0;
   double mu = 0.0;        // dynamic viscosity [Pa s]
   NegativePressure negative_pressure = NegativePressure::allow;
-  TaitEOS eos() const { return {rho0, c_s, gamma, negative_pressure}; }
+  double background_pressure = 0.0;  // [Pa], internal flows only
+  TaitEOS eos() const { return {rho0, c_s, gamma, negative_pressure, background_pressure}; }
 };
 
 struct Numerics {

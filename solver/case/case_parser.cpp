@@ -72,6 +72,7 @@ Case read_case(const TomlValue& root) {
     c.fluid.c_s = t.number("sound_speed", Range::positive());
     c.fluid.gamma = t.number("gamma", 7.0, Range::closed(1.0, 10.0));
     c.fluid.mu = t.number("mu", 0.0, Range::non_negative());
+    c.fluid.background_pressure = t.number("background_pressure", 0.0, Range::non_negative());
     c.fluid.negative_pressure =
         t.choice("negative_pressure", "allow", {"allow", "clamp"}) == "clamp" ? NegativePressure::clamp
                                                                                : NegativePressure::allow;

@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <csignal>
 #include <iostream>
 #include <memory>
 
@@ -12,6 +13,31 @@
 namespace particula {
 
 namespace {
+// The one piece of global state a signal handler needs: the number of the SIGINT/SIGTERM that
+// asked the run to stop (0: none). The run loop reads it through RunOptions::stop_flag.
+volatile std::sig_atomic_t stop_signal = 0;
+extern "C" void on_stop_signal(int sig) { stop_signal = sig; }
+
+// Installs the handler for SIGINT and SIGTERM for the lifetime of the object (SA_RESTART: an
+// interrupted write or fsync is resumed, not failed), and restores the previous handlers after.
+struct StopSignals {
+  struct sigaction old_int {}, old_term {};
+  StopSignals() {
+    struct sigaction sa {};
+    sa.sa_handler = on_stop_signal;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = SA_RESTART;
+    sigaction(SIGINT, &sa, &old_int);
+    sigaction(SIGTERM, &sa, &old_term);
+  }
+  ~StopSignals() {
+    sigaction(SIGINT, &old_int, nullptr);
+    sigaction(SIGTERM, &old_term, nullptr);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+};
+
 struct RunArgs {
   std::string case_path;
   std::vector<std::string> sets;
@@ -52,14 +78,22 @@ void add_run_command(CLI::App& app, int& exit_code) {
       exit_code = exit_codes::usage;
       return;
     }
+    stop_signal = 0;
+    o.stop_flag = &stop_signal;
+    const StopSignals signals;
     const RunSummary s = run_case(o);
-    std::cerr << (s.ok ? "finished: " : "stopped: ") << s.steps << " steps to t = " << s.time << " s in "
+    std::cerr << (s.interrupted ? "interrupted: " : s.ok ? "finished: " : "stopped: ") << s.steps << " steps to t = " << s.time << " s in "
               << s.wall_seconds << " s wall (" << s.fluid << " fluid, " << s.walls << " wall, " << s.body_particles
               << " body particles); output in " << o.out.string() << "\n";
     if (!s.ok) {
       std::cerr << s.message << "\nthe last state is in " << (o.out / "snapshots/failed.h5").string()
                 << "; earlier snapshots and the checkpoint are kept\n";
       exit_code = exit_codes::unstable;
+    } else if (s.interrupted) {
+      // 128 + the signal, as a shell reports a process killed by it: 130 (SIGINT), 143 (SIGTERM).
+      std::cerr << "stopped by signal " << static_cast<int>(stop_signal) << "; the checkpoint holds the last state, continue with "
+                << "particula run --restart " << o.out.string() << "\n";
+      exit_code = 128 + static_cast<int>(stop_signal);
     }
   });
 }

@@ -116,6 +116,7 @@ State read_checkpoint(const std::filesystem::path& path, CheckpointMeta& meta) {
   F.drho = h.doubles("fluid/drho");
   F.p = h.doubles("fluid/p");
   F.tau = h.mats("fluid/tau");
+  F.grad_rho.assign(F.x.size(), Vec::Zero());  // derived: recomputed by every evaluation
   read_solid(h, "wall", s.walls);
   read_solid(h, "body", s.body_particles);
   s.body_particles.body = h.ints("body/body_id");

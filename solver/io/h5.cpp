@@ -6,7 +6,12 @@ namespace particula {
 
 namespace {
 struct Silence {
-  Silence() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+  // H5dont_atexit: a file whose H5Fclose failed (disk full) makes HDF5's exit-time cleanup crash
+  // (SIGSEGV in H5F__close_cb, HDF5 1.10); every file is closed explicitly, so skip that cleanup.
+  Silence() {
+    H5dont_atexit();
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  }
 };
 void silence_hdf5_errors() { static const Silence s; }  // HDF5's own stack printing; errors are thrown instead
 [[noreturn]] void fail(const std::string& path, const std::string& what) {

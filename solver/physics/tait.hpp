@@ -16,14 +16,17 @@ struct TaitEOS {
   double c_s;    // reference sound speed [m/s]
   double gamma;  // exponent [-]
   NegativePressure negative = NegativePressure::allow;
+  // A uniform pressure added to the Tait law (Morris, Fox & Zhu 1997 for internal flows): keeps
+  // particles apart where the flow's own pressure is ~0. It has no place at a free surface.
+  double background = 0.0;
 
   double kappa() const { return rho0 * c_s * c_s / gamma; }
   double pressure(double rho) const {
-    const double p = kappa() * (std::pow(rho / rho0, gamma) - 1.0);
+    const double p = kappa() * (std::pow(rho / rho0, gamma) - 1.0) + background;
     return (negative == NegativePressure::clamp && p < 0.0) ? 0.0 : p;
   }
-  // Inverse of pressure() for p > -kappa.
-  double density(double p) const { return rho0 * std::pow(1.0 + p / kappa(), 1.0 / gamma); }
+  // Inverse of pressure() for p - background > -kappa.
+  double density(double p) const { return rho0 * std::pow(1.0 + (p - background) / kappa(), 1.0 / gamma); }
 };
 
 }  // namespace particula

@@ -127,6 +127,10 @@ RunSummary run_case(const RunOptions& o) {
         ++k_next;
         if (is_output) output();
       }
+      if (o.stop_flag && *o.stop_flag) {
+        summary.interrupted = true;
+        break;
+      }
       const auto now = std::chrono::steady_clock::now();
       if (o.progress && std::chrono::duration<double>(now - last_print).count() > 1.0) {
         last_print = now;
@@ -138,8 +142,9 @@ RunSummary run_case(const RunOptions& o) {
         std::fflush(stderr);
       }
     }
-    // The end time fell between output times: keep the series and a checkpoint of the end.
-    if ((k_next - 1) % n_sub != 0 || sim.state().time > static_cast<double>(k_next - 1) * delta + eps) {
+    // The end time (or an interruption) fell between output times: keep the series and a
+    // checkpoint of the last state.
+    if (summary.interrupted || (k_next - 1) % n_sub != 0 || sim.state().time > static_cast<double>(k_next - 1) * delta + eps) {
       series.write(o.out);
       checkpoint();
     }

@@ -2,6 +2,7 @@
 // Runs a case to its end time with output: snapshots (HDF5 + XDMF), the time series (CSV + HDF5),
 // the resolved case and a checkpoint at every output time. Used by `particula run` and by the
 // verification and comparison commands.
+#include <csignal>
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -19,10 +20,14 @@ struct RunOptions {
   bool progress = true;       // progress line on stderr
   double stop_after = -1.0;   // stop (with a checkpoint) at this simulated time; < 0: run to the end
   double series_interval = -1.0;  // < 0: output.interval / 10
+  // Checked after every step; when it is non-zero (set by a SIGINT/SIGTERM handler) the run
+  // writes the series and a checkpoint of the current state and returns (interrupted = true).
+  const volatile std::sig_atomic_t* stop_flag = nullptr;
 };
 
 struct RunSummary {
   bool ok = false;
+  bool interrupted = false;   // stopped early by stop_flag (ok stays true: the checkpoint is valid)
   std::string message;        // the instability, if any
   std::uint64_t steps = 0;
   double time = 0.0;

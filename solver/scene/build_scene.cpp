@@ -101,6 +101,7 @@ Scene build_scene(const Case& c_in, const Models& M) {
         p = M.eos.rho0 * (-M.gravity.y()) * (region.surface - x.y());
         if (x.y() > region.surface) p = 0.0;
       }
+      p += M.eos.background;
       const double rho = M.eos.density(p);
       const std::size_t i = S.fluid.size();
       S.fluid.resize(i + 1);

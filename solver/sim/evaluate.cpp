@@ -124,7 +124,7 @@ void extrapolate_ghosts(const Models& M, const FluidParticles& F, const PairList
                         std::vector<double>& shepard) {
   const std::int64_t n = static_cast<std::int64_t>(s.size());
   shepard.resize(s.size());
-  const double p_floor = M.eos.negative == NegativePressure::clamp ? 0.0 : -0.5 * M.eos.kappa();
+  const double p_floor = M.eos.negative == NegativePressure::clamp ? 0.0 : M.eos.background - 0.5 * M.eos.kappa();
 #pragma omp parallel for schedule(static)
   for (std::int64_t k = 0; k < n; ++k) {
     double sw = 0.0, sp = 0.0;
@@ -142,7 +142,7 @@ void extrapolate_ghosts(const Models& M, const FluidParticles& F, const PairList
       const Vec vbar = sv / sw;
       s.v_ghost[k] = M.numerics.wall == WallCondition::no_slip ? Vec(2.0 * s.v[k] - vbar) : vbar;
     } else {
-      s.p[k] = 0.0;
+      s.p[k] = M.eos.background;
       s.v_ghost[k] = s.v[k];
     }
     s.rho[k] = M.eos.density(s.p[k]);

@@ -223,11 +223,28 @@ std::vector<CheckRef> checks_with(const CaseData& c, const std::set<std::string>
   return out;
 }
 
-// The first check of the list whose measured file exists for the run.
+// The measured file of the run for the list of checks: the largest one (checks of one measure
+// with different windows emit the same series over their windows; the widest shows most).
 std::optional<fs::path> measured_file(const Run& run, const std::vector<CheckRef>& checks) {
+  std::optional<fs::path> best;
+  std::uintmax_t size = 0;
+  for (const auto& k : checks) {
+    const fs::path f = run.measured(k.args->name);
+    if (fs::exists(f) && (!best || fs::file_size(f) > size)) {
+      best = f;
+      size = fs::file_size(f);
+    }
+  }
+  return best;
+}
+
+// One check per body: the first of each (e.g. a draft check and its convergence-order twin).
+std::vector<CheckRef> one_per_body(const std::vector<CheckRef>& checks) {
+  std::vector<CheckRef> out;
+  std::set<std::string> seen;
   for (const auto& k : checks)
-    if (fs::exists(run.measured(k.args->name))) return run.measured(k.args->name);
-  return std::nullopt;
+    if (seen.insert(k.args->text("body", "box")).second) out.push_back(k);
+  return out;
 }
 
 void add_notes(SeriesFigure& f, const std::vector<CheckRef>& checks) {
@@ -376,7 +393,7 @@ void draft_heave_figures(Ctx& x) {
     f.xlabel = "t  [s]";
     f.ylabel = "draft  [m]";
     std::size_t fam = 0;
-    for (const auto& k : drafts) {
+    for (const auto& k : one_per_body(drafts)) {
       const std::string body = k.args->text("body", "box");
       add_run_curves(f, x.c, {k}, "time", "draft", fam, body + ": ");
       if (auto file = measured_file(x.c.finest(), {k}))
@@ -397,7 +414,7 @@ void draft_heave_figures(Ctx& x) {
     f.xlabel = "t  [s]";
     f.ylabel = "y  [m]";
     std::size_t fam = 0;
-    for (const auto& k : heaves) {
+    for (const auto& k : one_per_body(heaves)) {
       add_run_curves(f, x.c, {k}, "time", "y", fam, k.args->text("body", "box") + ": ");
       f.band(k.args->pair("early"), "early");
       f.band(k.args->pair("late"), "late");
@@ -449,13 +466,16 @@ void fluid_figures(Ctx& x) {
     f.ylabel = "max |v| / scale  [-]";
     f.logy = true;
     add_run_curves(f, x.c, speeds, "time", "max_speed_scaled");
-    for (const auto& k : speeds) f.hlines.push_back({k.result->tolerance, "tolerance of: " + k.args->name});
+    for (const auto& k : speeds) {
+      f.hlines.push_back({k.result->tolerance, "tolerance of: " + k.args->name});
+      f.band(k.args->pair("window"), "window of: " + k.args->name);
+    }
     const auto decays = checks_with(x.c, {"speed_decay"});
     for (const auto& k : decays) {
       f.band(k.args->pair("early"), "early");
       f.band(k.args->pair("late"), "late");
     }
-    f.key = "bottom right";
+    f.key = "top right";
     add_notes(f, speeds);
     add_notes(f, decays);
     render(x, f);
@@ -465,12 +485,13 @@ void fluid_figures(Ctx& x) {
     SeriesFigure f;
     f.name = "free_surface";
     f.title = "free-surface height error";
-    f.sub = "|surface height - H| / dx over the checks' x range";
+    f.sub = "(surface height - H) / dx, signed, over the checks' x range; the check averages its magnitude over the window";
     f.xlabel = "t  [s]";
-    f.ylabel = "|surface - H| / dx  [-]";
+    f.ylabel = "(surface - H) / dx  [-]";
     add_run_curves(f, x.c, surfaces, "time", "surface_error_over_dx");
     for (const auto& k : surfaces) {
-      f.hlines.push_back({k.result->tolerance, "tolerance"});
+      f.hlines.push_back({k.result->tolerance, "tolerance ±" + num(k.result->tolerance)});
+      f.hlines.push_back({-k.result->tolerance, ""});
       f.band(k.args->pair("window"), "averaging window");
     }
     add_notes(f, surfaces);
@@ -672,8 +693,17 @@ void setup_figure(Ctx& x) {
   const auto snaps = run.snapshots();
   if (snaps.empty()) return;
   const Particles p = read_particles(snaps.front());
-  const fs::path panel = x.data / dx_label(run.dx) / "setup.dat";
-  write_particles(panel, p, 0.5 * run.dx, Field::sets);
+  const View w = view_of(p, run.dx);
+  // Ten pixels per particle spacing: each particle a disc of its own size (radius dx/2).
+  const double pixel = std::max(run.dx / 10.0, std::max(w.xmax - w.xmin, w.ymax - w.ymin) / 2400.0);
+  const Raster img = rasterize(p, Field::sets, w.xmin, w.xmax, w.ymin, w.ymax, pixel, 0.5 * run.dx);
+  const fs::path rf = x.data / dx_label(run.dx) / "setup_fluid.bin", rs = x.data / dx_label(run.dx) / "setup_solid.bin";
+  {
+    fs::create_directories(rf.parent_path());
+    std::ofstream a(rf, std::ios::binary), b(rs, std::ios::binary);
+    append_raster(a, b, img);
+    if (!a || !b) throw std::runtime_error(rf.string() + ": cannot write");
+  }
   const Table series = read_table(run.dir / "series.csv");
   const fs::path outline = x.data / dx_label(run.dx) / "setup_outline.dat";
   write_outlines(outline, x.c.config, series, p.time);
@@ -686,9 +716,12 @@ void setup_figure(Ctx& x) {
   v.text("title", x.c.name + ": set-up at t = 0 (coarsest run, dx = " + num(run.dx) + " m: " + counts + " particles)");
   v.integer("n", 1).integer("rows", 1).integer("cols", 1);
   v.integer("haswall", p.wall_x.empty() ? 0 : 1).integer("hasbody", p.body_x.empty() ? 0 : 1);
-  v.text("p1", panel.string()).text("pt1", x.c.description).text("o1", x.c.config.bodies.empty() ? "" : outline.string());
+  v.text("rf1", rf.string()).text("rs1", rs.string()).text("pt1", x.c.description);
+  v.text("o1", x.c.config.bodies.empty() ? "" : outline.string());
+  v.integer("nx", img.nx).integer("ny", img.ny).number("px", img.pixel).number("ox", img.x0 + 0.5 * img.pixel)
+      .number("oy", img.y0 + 0.5 * img.pixel);
   v.text("mode", "sets").text("probes", x.c.config.probes.empty() ? "" : probes.string());
-  put_view(v, view_of(p, run.dx));
+  put_view(v, w);
   add_page(x, "particles.gp", v, "setup");
 }
 

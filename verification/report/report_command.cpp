@@ -107,6 +107,7 @@ std::vector<report::fs::path> summary_pages(const std::vector<Summary>& cases, c
   auto render = [&](const fs::path& file, const std::string& title, const std::string& name, double font) {
     PlotVars v;
     v.text("file", file.string()).text("title", title).text("sub", stamp).text("footer", footer).number("tfont", font);
+    v.number("sfont", 10.5);
     g.plot("table.gp", v, dir / name, {"png"});
     char n[16];
     std::snprintf(n, sizeof n, "%02d_", ++page);
@@ -206,9 +207,11 @@ void add_report_command(CLI::App& app, int& exit_code) {
     }
     const std::string runs_by = "particula " + joined(revisions) + " (" + joined(builds) + ")";
     const std::string footer = "Particula verification, level " + a->level + "  ·  runs: " + runs_by + "  ·  " + date;
-    const std::string stamp = "runs made by " + runs_by + ";  report by particula " + build_revision() + " (" + build_type() +
-                              ");  " + std::to_string(threads) + " OpenMP threads;  " + date +
-                              "\\nfrom " + level_dir.string() + ";  the variant (kernel / viscosity / density) of each case as its runs' case.resolved.toml gives it";
+    const std::string stamp = "git revision of the runs: " + joined(revisions) + "    build type: " + joined(builds) +
+                              "    OpenMP threads: " + std::to_string(threads) + "    date: " + date +
+                              "\\nreport made by particula " + build_revision() + " (" + build_type() + ") from " +
+                              level_dir.string() +
+                              "; each case's variant (kernel / viscosity / density) is that of its runs' case.resolved.toml";
 
     ReportOptions o;
     o.out = out;

@@ -289,6 +289,15 @@ CaseData load_case_data(const fs::path& level_dir, const std::string& name, cons
     d << "numerics.dx=" << c.finest().dx;
     c.config = load_case(c.source, {d.str()});
   }
+  // The description as the case file words it: the resolved copy's long strings are wrapped with
+  // line-ending backslashes that swallow the space at each break ("theBessel").
+  if (!c.source.empty() && fs::exists(c.source)) {
+    try {
+      const std::string d = toml_text(load_case_tree(c.source), "case", "description");
+      if (!d.empty()) c.description = d;
+    } catch (const std::exception&) {
+    }
+  }
   if (c.description.empty()) c.description = c.config.description;
   return c;
 }

@@ -130,13 +130,18 @@ Raster rasterize(const Particles& p, Field f, double xmin, double xmax, double y
         const std::size_t k = static_cast<std::size_t>(j * r.nx + i);
         if (d2 > radius * radius || d2 >= dist[k]) continue;
         dist[k] = d2;
-        if (kind == 0) {
+        if (kind == 0 && f != Field::sets) {
           r.fluid[k] = static_cast<float>(value);
           r.solid[4 * k + 3] = 0;
         } else {
+          // By set: fluid blue, walls grey, bodies orange; a field: walls light, bodies dark grey.
+          static const unsigned char sets[3][3] = {{58, 125, 216}, {140, 140, 140}, {230, 85, 13}};
+          static const unsigned char greys[3][3] = {{0, 0, 0}, {176, 176, 176}, {96, 96, 96}};
+          const unsigned char* rgb = f == Field::sets ? sets[kind] : greys[kind];
           r.fluid[k] = std::numeric_limits<float>::quiet_NaN();
-          const unsigned char g = kind == 1 ? 176 : 96;
-          r.solid[4 * k] = r.solid[4 * k + 1] = r.solid[4 * k + 2] = g;
+          r.solid[4 * k] = rgb[0];
+          r.solid[4 * k + 1] = rgb[1];
+          r.solid[4 * k + 2] = rgb[2];
           r.solid[4 * k + 3] = 255;
         }
       }

@@ -31,7 +31,8 @@ void write_particles(const fs::path& file, const Particles& p, double radius, Fi
 // arrays, x fastest, from the lower left): each particle is a disc of radius `radius` splatted on
 // a grid of pixel size `pixel` (the nearest particle wins a pixel). `fluid` holds the field value
 // (NaN where no fluid: transparent), `solid` RGBA (walls light grey, bodies dark grey, alpha 0
-// elsewhere). Much smaller in a PDF than one disc per particle.
+// elsewhere; for Field::sets every particle is in `solid`: fluid blue, walls grey, bodies
+// orange). Much smaller in a PDF than one disc per particle.
 struct Raster {
   long nx = 0, ny = 0;
   double x0 = 0.0, y0 = 0.0, pixel = 1.0;  // lower-left corner of the grid, pixel size [m]

@@ -22,3 +22,8 @@ endforeach()
 if(TARGET test_serve_messages)
   target_link_libraries(test_serve_messages PRIVATE particula_serve)
 endif()
+# Crash-safe output (label `reliability`, run by scripts/test's second ctest line): SIGKILL at
+# random moments, SIGTERM/SIGINT, a full disk; needs h5dump/h5diff (hdf5-tools).
+add_test(NAME reliability.sigkill
+  COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/test-sigkill $<TARGET_FILE:particula> ${CMAKE_BINARY_DIR}/sigkill_test 6)
+set_tests_properties(reliability.sigkill PROPERTIES LABELS reliability TIMEOUT 300)

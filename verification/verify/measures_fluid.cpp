@@ -65,9 +65,15 @@ double hydrostatic_pressure_error(MeasureInput& in) {
       ++cell_n[c];
     }
   }
-  if (mean_field)
+  if (mean_field) {
+    profile.clear();  // the figure shows what the check compares: the window-mean cells
     for (std::size_t c = 0; c < cell_p.size(); ++c)
-      if (cell_n[c] > 0) add(cell_y[c] / cell_n[c], cell_p[c] / cell_n[c]);
+      if (cell_n[c] > 0) {
+        const double y = cell_y[c] / cell_n[c], p = cell_p[c] / cell_n[c];
+        add(y, p);
+        profile.push_back({y / H, p / (rho0 * g * H), analytic::hydrostatic_pressure(rho0, g, H, y) / (rho0 * g * H)});
+      }
+  }
   if (n == 0) in.args.fail("lo", "no fluid particle inside the box during the window");
   in.emit({"y_over_H", "p_over_rho_g_H", "exact"}, profile);
   return stat == "rms" ? std::sqrt(sum2 / n) : worst;
