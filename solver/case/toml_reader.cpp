@@ -89,6 +89,7 @@ double TableReader::number(const std::string& key, Range range) {
 
 double TableReader::number(const std::string& key, double fallback, Range range) {
   if (!has(key)) {
+    used_.insert(key);  // listed among the known keys in errors
     record(key, TomlValue(fallback));
     return fallback;
   }
@@ -161,6 +162,7 @@ Vec TableReader::vec(const std::string& key) {
 
 Vec TableReader::vec(const std::string& key, const Vec& fallback) {
   if (!has(key)) {
+    used_.insert(key);
     TomlValue::array_type a;
     for (int d = 0; d < dim; ++d) a.emplace_back(fallback[d]);
     record(key, TomlValue(a));
