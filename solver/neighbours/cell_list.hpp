@@ -25,8 +25,6 @@ class CellList {
   void for_each_neighbour(const Vec& xi, double radius, F&& f) const;
 
   std::size_t size() const { return index_.size(); }
-  const std::vector<std::uint32_t>& cell_start() const { return start_; }
-  const std::vector<std::uint32_t>& sorted_index() const { return index_; }
 
  private:
   int coord(double x, int d) const {

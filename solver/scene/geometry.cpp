@@ -141,24 +141,4 @@ Lattice fill_shape(const Shape& s, double dx, int support_layers) {
   return out;
 }
 
-double shape_area(const Shape& s, double dx, int support_layers) {
-  switch (s.kind) {
-    case ShapeKind::rectangle: return (s.hi - s.lo).prod();
-    case ShapeKind::circle: return std::numbers::pi * s.radius * s.radius;
-    case ShapeKind::annulus: return std::numbers::pi * (s.r_outer * s.r_outer - s.r_inner * s.r_inner);
-    case ShapeKind::polygon: {
-      double a = 0.0;
-      for (std::size_t i = 0; i < s.vertices.size(); ++i)
-        a += cross_scalar(s.vertices[i], s.vertices[(i + 1) % s.vertices.size()]);
-      return 0.5 * std::abs(a);
-    }
-    case ShapeKind::tank: {
-      const double t = tank_layers(s, support_layers) * dx;
-      const Vec L = s.hi - s.lo;
-      return s.closed_top ? (L.x() + 2 * t) * (L.y() + 2 * t) - L.prod() : (L.x() + 2 * t) * (L.y() + t) - L.prod();
-    }
-  }
-  return 0.0;
-}
-
 }  // namespace particula

@@ -16,7 +16,4 @@ struct Lattice {
 // Fills a shape. For a tank, `support_layers` gives the wall thickness when shape.layers is 0.
 Lattice fill_shape(const Shape& shape, double dx, int support_layers);
 
-// The area of a shape, exactly (tank: the wall band).
-double shape_area(const Shape& shape, double dx, int support_layers);
-
 }  // namespace particula
