@@ -17,6 +17,7 @@ add_library(particula_solver STATIC
   io/series.cpp
   io/checkpoint.cpp
   run/runner.cpp
+  bench/bench.cpp
 )
 target_include_directories(particula_solver PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated ${TOML11_INCLUDE_DIR} ${HDF5_INCLUDE_DIRS})
@@ -39,6 +40,8 @@ add_executable(particula
   cli/main.cpp
   cli/run_command.cpp
   cli/serve_command.cpp
+  cli/bench_command.cpp
 )
 target_include_directories(particula PRIVATE ${CLI11_INCLUDE_DIR})
 target_link_libraries(particula PRIVATE particula_solver particula_verify particula_report particula_serve)
+target_compile_definitions(particula PRIVATE PARTICULA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "case/toml_reader.hpp"
+#include "cli/bench_command.hpp"
 #include "cli/exit_codes.hpp"
 #include "cli/run_command.hpp"
 #include "cli/serve_command.hpp"
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
   add_serve_command(app, exit_code);
   add_verify_command(app, exit_code);
   add_report_command(app, exit_code);
+  add_bench_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -20,12 +20,15 @@ struct FluidParticles {
   std::vector<double> p;     // pressure [Pa]
   std::vector<Mat> tau;      // viscous stress (full-stress model only) [Pa]
   std::vector<Vec> grad_rho; // renormalised density gradient (Antuono et al. 2010 diffusion) [kg/m^4]
+  // A particle's name for its life: the set is reordered by cell as it moves, so the index of a
+  // particle changes from step to step; its id does not (0..n-1 in the order the scene made them).
+  std::vector<std::int32_t> id;
 
   std::size_t size() const { return x.size(); }
   void resize(std::size_t n) {
     x.resize(n, Vec::Zero()); v.resize(n, Vec::Zero()); a.resize(n, Vec::Zero());
     m.resize(n, 0.0); rho.resize(n, 0.0); drho.resize(n, 0.0); p.resize(n, 0.0);
-    tau.resize(n, Mat::Zero()); grad_rho.resize(n, Vec::Zero());
+    tau.resize(n, Mat::Zero()); grad_rho.resize(n, Vec::Zero()); id.resize(n, 0);
   }
 };
 

@@ -62,6 +62,7 @@ void write_checkpoint(const std::filesystem::path& path, const State& s, const C
     h.write("fluid/drho", F.drho);
     h.write("fluid/p", F.p);
     h.write("fluid/tau", F.tau);
+    h.write("fluid/id", F.id);
     write_solid(h, "wall", s.walls);
     write_solid(h, "body", s.body_particles);
     h.write("body/body_id", s.body_particles.body);
@@ -116,6 +117,7 @@ State read_checkpoint(const std::filesystem::path& path, CheckpointMeta& meta) {
   F.drho = h.doubles("fluid/drho");
   F.p = h.doubles("fluid/p");
   F.tau = h.mats("fluid/tau");
+  F.id = h.ints("fluid/id");
   F.grad_rho.assign(F.x.size(), Vec::Zero());  // derived: recomputed by every evaluation
   read_solid(h, "wall", s.walls);
   read_solid(h, "body", s.body_particles);

@@ -23,6 +23,7 @@ SnapshotEntry write_snapshot(const std::filesystem::path& dir, const std::string
     h.write("fluid/rho", s.fluid.rho);
     h.write("fluid/p", s.fluid.p);
     h.write("fluid/m", s.fluid.m);
+    h.write("fluid/id", s.fluid.id);
     h.group("wall");
     h.write("wall/x", s.walls.x);
     h.write("wall/v", s.walls.v);
@@ -41,7 +42,7 @@ SnapshotEntry write_snapshot(const std::filesystem::path& dir, const std::string
 }
 
 namespace {
-void grid(std::ostringstream& x, const SnapshotEntry& e, const char* set, std::size_t n, bool body_id) {
+void grid(std::ostringstream& x, const SnapshotEntry& e, const char* set, std::size_t n, const char* int_field) {
   if (n == 0) return;
   x << "        <Grid Name=\"" << set << "\" GridType=\"Uniform\">\n"
     << "          <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\"/>\n"
@@ -58,7 +59,7 @@ void grid(std::ostringstream& x, const SnapshotEntry& e, const char* set, std::s
   attr("rho", "Scalar", std::to_string(n), "Float");
   attr("p", "Scalar", std::to_string(n), "Float");
   attr("v", "Vector", std::to_string(n) + " 2", "Float");
-  if (body_id) attr("body_id", "Scalar", std::to_string(n), "Int");
+  if (int_field) attr(int_field, "Scalar", std::to_string(n), "Int");
   x << "        </Grid>\n";
 }
 }  // namespace
@@ -71,9 +72,9 @@ void write_xdmf(const std::filesystem::path& dir, const std::vector<SnapshotEntr
   for (const auto& e : entries) {
     x << "      <Grid Name=\"t\" GridType=\"Collection\" CollectionType=\"Spatial\">\n"
       << "        <Time Value=\"" << e.time << "\"/>\n";
-    grid(x, e, "fluid", e.fluid, false);
-    grid(x, e, "wall", e.walls, false);
-    grid(x, e, "body", e.bodies, true);
+    grid(x, e, "fluid", e.fluid, "id");
+    grid(x, e, "wall", e.walls, nullptr);
+    grid(x, e, "body", e.bodies, "body_id");
     x << "      </Grid>\n";
   }
   x << "    </Grid>\n  </Domain>\n</Xdmf>\n";

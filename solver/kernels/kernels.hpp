@@ -17,8 +17,24 @@ namespace particula {
 struct CubicSpline {
   static constexpr const char* name = "cubic_spline";
   static constexpr double support = 2.0;
-  double h, inv_h, c;
-  explicit CubicSpline(double h_) : h(h_), inv_h(1.0 / h_), c(10.0 / (7.0 * std::numbers::pi) / (h_ * h_)) {}
+  double h, inv_h, c, c_h2;
+  explicit CubicSpline(double h_)
+      : h(h_), inv_h(1.0 / h_), c(10.0 / (7.0 * std::numbers::pi) / (h_ * h_)), c_h2(c * inv_h * inv_h) {}
+  // W(r) and f = (dW/dr)/r in one evaluation (f = 0 at r = 0, where grad W = f x_ij vanishes).
+  void W_and_f(double r, double& w, double& f) const {
+    const double q = r * inv_h;
+    if (q < 1.0) {
+      w = c * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+      f = r > 0.0 ? c_h2 * (-3.0 + 2.25 * q) : 0.0;
+    } else if (q < 2.0) {
+      const double t = 2.0 - q;
+      w = c * 0.25 * t * t * t;
+      f = -0.75 * c_h2 * t * t / q;
+    } else {
+      w = 0.0;
+      f = 0.0;
+    }
+  }
   double W(double r) const {
     const double q = r * inv_h;
     if (q < 1.0) return c * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
@@ -37,8 +53,22 @@ struct CubicSpline {
 struct QuinticSpline {
   static constexpr const char* name = "quintic_spline";
   static constexpr double support = 3.0;
-  double h, inv_h, c;
-  explicit QuinticSpline(double h_) : h(h_), inv_h(1.0 / h_), c(7.0 / (478.0 * std::numbers::pi) / (h_ * h_)) {}
+  double h, inv_h, c, c_h2;
+  explicit QuinticSpline(double h_)
+      : h(h_), inv_h(1.0 / h_), c(7.0 / (478.0 * std::numbers::pi) / (h_ * h_)), c_h2(c * inv_h * inv_h) {}
+  void W_and_f(double r, double& w, double& f) const {
+    const double q = r * inv_h;
+    if (q >= 3.0) {
+      w = 0.0;
+      f = 0.0;
+      return;
+    }
+    double a = p5(3.0 - q), d = -5.0 * p4(3.0 - q);
+    if (q < 2.0) { a -= 6.0 * p5(2.0 - q); d += 30.0 * p4(2.0 - q); }
+    if (q < 1.0) { a += 15.0 * p5(1.0 - q); d -= 75.0 * p4(1.0 - q); }
+    w = c * a;
+    f = r > 0.0 ? c_h2 * d / q : 0.0;
+  }
   static double p5(double t) { const double t2 = t * t; return t2 * t2 * t; }
   static double p4(double t) { const double t2 = t * t; return t2 * t2; }
   double W(double r) const {
@@ -63,8 +93,20 @@ struct QuinticSpline {
 struct WendlandC2 {
   static constexpr const char* name = "wendland_c2";
   static constexpr double support = 2.0;
-  double h, inv_h, c;
-  explicit WendlandC2(double h_) : h(h_), inv_h(1.0 / h_), c(7.0 / (4.0 * std::numbers::pi) / (h_ * h_)) {}
+  double h, inv_h, c, c_h2;
+  explicit WendlandC2(double h_)
+      : h(h_), inv_h(1.0 / h_), c(7.0 / (4.0 * std::numbers::pi) / (h_ * h_)), c_h2(c * inv_h * inv_h) {}
+  void W_and_f(double r, double& w, double& f) const {
+    const double q = r * inv_h;
+    if (q >= 2.0) {
+      w = 0.0;
+      f = 0.0;
+      return;
+    }
+    const double t = 1.0 - 0.5 * q, t3 = t * t * t;
+    w = c * t3 * t * (2.0 * q + 1.0);
+    f = r > 0.0 ? -5.0 * c_h2 * t3 : 0.0;
+  }
   double W(double r) const {
     const double q = r * inv_h;
     if (q >= 2.0) return 0.0;
@@ -83,8 +125,20 @@ struct WendlandC2 {
 struct WendlandC4 {
   static constexpr const char* name = "wendland_c4";
   static constexpr double support = 2.0;
-  double h, inv_h, c;
-  explicit WendlandC4(double h_) : h(h_), inv_h(1.0 / h_), c(9.0 / (4.0 * std::numbers::pi) / (h_ * h_)) {}
+  double h, inv_h, c, c_h2;
+  explicit WendlandC4(double h_)
+      : h(h_), inv_h(1.0 / h_), c(9.0 / (4.0 * std::numbers::pi) / (h_ * h_)), c_h2(c * inv_h * inv_h) {}
+  void W_and_f(double r, double& w, double& f) const {
+    const double q = r * inv_h;
+    if (q >= 2.0) {
+      w = 0.0;
+      f = 0.0;
+      return;
+    }
+    const double t = 1.0 - 0.5 * q, t2 = t * t, t5 = t2 * t2 * t;
+    w = c * t5 * t * (35.0 / 12.0 * q * q + 3.0 * q + 1.0);
+    f = r > 0.0 ? -(7.0 / 3.0) * c_h2 * (5.0 * q + 2.0) * t5 : 0.0;
+  }
   double W(double r) const {
     const double q = r * inv_h;
     if (q >= 2.0) return 0.0;

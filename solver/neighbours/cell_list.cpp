@@ -1,23 +1,45 @@
 #include "neighbours/cell_list.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
 namespace particula {
 
-void CellList::build(const Domain& domain, double min_cell_size, const std::vector<Vec>& x) {
+void CellList::build(const Domain& domain, double radius, const std::vector<Vec>& x, int reach) {
+  if (reach < 1 || reach > 3) throw std::invalid_argument("cell list reach must be 1, 2 or 3");
   domain_ = domain;
-  const Vec L = domain.length();
+  reach_ = reach;
+  const double min_cell_size = radius / reach;
+  // The grid spans the domain along periodic directions and, along the others, only the set's
+  // own bounding box (a set filling a corner of a large tank needs few cells); a query finds its
+  // cell on the unclamped grid, so one outside the box visits only the cells within reach.
+  Vec lo = domain.lo, hi = domain.hi;
+  if (!x.empty()) {
+    Vec bl = x[0], bh = x[0];
+    for (const auto& p : x) {
+      bl = bl.cwiseMin(p);
+      bh = bh.cwiseMax(p);
+    }
+    for (int d = 0; d < dim; ++d)
+      if (!domain.periodic[d]) {
+        lo[d] = bl[d];
+        hi[d] = bh[d];
+      }
+  }
   std::size_t cells = 1;
   for (int d = 0; d < dim; ++d) {
-    n_[d] = std::max(1, static_cast<int>(std::floor(L[d] / min_cell_size)));
-    if (domain.periodic[d] && n_[d] < 3)
-      throw std::invalid_argument("periodic direction " + std::to_string(d) + " is " +
-                                  std::to_string(L[d]) + " m long, less than three kernel supports (" +
-                                  std::to_string(3 * min_cell_size) + " m)");
-    inv_cell_[d] = n_[d] / L[d];
+    const double extent = domain.periodic[d] ? hi[d] - lo[d] : std::max(hi[d] - lo[d], min_cell_size);
+    n_[d] = std::max(1, static_cast<int>(std::floor(extent / min_cell_size)));
+    if (domain.periodic[d] && n_[d] < 2 * reach + 1)
+      throw std::invalid_argument("periodic direction " + std::to_string(d) + " is " + std::to_string(extent) +
+                                  " m long, less than " + std::to_string(2 * reach + 1) + " cells of " +
+                                  std::to_string(min_cell_size) + " m (" + std::to_string((2.0 * reach + 1) / reach) +
+                                  " kernel supports)");
+    inv_cell_[d] = n_[d] / extent;
     cells *= static_cast<std::size_t>(n_[d]);
   }
+  grid_lo_ = lo;
   const std::size_t n = x.size();
   cell_of_.resize(n);
   start_.assign(cells + 1, 0);
@@ -29,7 +51,8 @@ void CellList::build(const Domain& domain, double min_cell_size, const std::vect
   for (std::size_t c = 0; c < cells; ++c) start_[c + 1] += start_[c];
   index_.resize(n);
   sorted_x_.resize(n);
-  std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
+  fill_.assign(start_.begin(), start_.end() - 1);
+  auto& fill = fill_;
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint32_t k = fill[cell_of_[i]]++;
     index_[k] = static_cast<std::uint32_t>(i);

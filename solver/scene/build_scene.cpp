@@ -110,6 +110,7 @@ Scene build_scene(const Case& c_in, const Models& M) {
       S.fluid.rho[i] = rho;
       S.fluid.p[i] = p;
       S.fluid.m[i] = rho * l.volume[k];
+      S.fluid.id[i] = static_cast<std::int32_t>(i);
     }
   }
   if (S.fluid.size() == 0) throw CaseError(c.source + ": no fluid particle is left after removing those inside walls and bodies");

@@ -91,7 +91,7 @@ std::string history_json_locked(const std::vector<double>& t, const std::vector<
 // Inserting a body into the running state copies every per-particle array by name. Should the
 // particle sets gain an array, these sizes change and the insertion falls back to a restart
 // rather than leave the new array out of step.
-constexpr bool particle_layout_known = sizeof(FluidParticles) == 9 * sizeof(std::vector<double>) &&
+constexpr bool particle_layout_known = sizeof(FluidParticles) == 10 * sizeof(std::vector<double>) &&
                                        sizeof(BodyParticles) == 12 * sizeof(std::vector<double>);
 
 constexpr std::size_t max_queue = 256;
@@ -471,7 +471,7 @@ void LiveController::add_body(const CmdAddBody& b, SessionId from) {
     if (kept != i) {
       F.x[kept] = F.x[i]; F.v[kept] = F.v[i]; F.a[kept] = F.a[i]; F.m[kept] = F.m[i];
       F.rho[kept] = F.rho[i]; F.drho[kept] = F.drho[i]; F.p[kept] = F.p[i]; F.tau[kept] = F.tau[i];
-      F.grad_rho[kept] = F.grad_rho[i];
+      F.grad_rho[kept] = F.grad_rho[i]; F.id[kept] = F.id[i];
     }
     ++kept;
   }

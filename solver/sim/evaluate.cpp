@@ -1,5 +1,7 @@
 #include "sim/evaluate.hpp"
 
+#include "core/parallel.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -11,41 +13,60 @@ namespace particula {
 namespace {
 
 // What a neighbour j contributes to a fluid particle's sums: its mass as seen by the fluid
-// (ghost mass rho V for solids), density, pressure, stress, own velocity and the velocity the
-// viscous terms see (the no-slip ghost velocity for solids).
+// (ghost mass rho V for solids), density with its reciprocal and p / rho (read from per-pass
+// arrays, so that no pair divides), stress, own velocity and the velocity the viscous terms see
+// (the no-slip ghost velocity for solids).
 struct Side {
-  double m, rho, p;
+  double m, rho, inv_rho, p_rho;
   const Mat& tau;
   const Vec& v;
   const Vec& v_visc;
 };
 
-// Acceleration of fluid particle i due to neighbour j (no gravity), Eqs. (16)-(17) with Monaghan's
-// artificial viscosity or Morris 1997. xij = x_i - x_j, r = |xij|.
-inline Vec pair_acceleration(const Models& M, const Side& i, const Side& j, const Vec& xij, const Vec& gw) {
-  const double r2 = xij.squaredNorm();
-  const double inv_rr = 1.0 / (i.rho * j.rho);
-  // (16): -sum m_j (p_i + p_j)/(rho_i rho_j) grad_i W
-  Vec a = -(j.m * (i.p + j.p) * inv_rr) * gw;
-  const double eta2 = 0.01 * M.h * M.h;
+// The choices a pair loop is specialised for, fixed for a whole pass: the viscosity model and
+// whether Monaghan's artificial viscosity is on. with_pair_models(M, fn) calls
+// fn(PairModels<V, AV>{}) for the models' choice, so the inner loops carry no branch on it.
+template <ViscosityModel V, bool AV>
+struct PairModels {
+  static constexpr ViscosityModel viscosity = V;
+  static constexpr bool artificial = AV;
+};
+
+template <class Fn>
+void with_pair_models(const Models& M, Fn&& fn) {
+  const bool av = M.numerics.alpha > 0.0 || M.numerics.beta > 0.0;
   switch (M.numerics.viscosity) {
     case ViscosityModel::full_stress:
-      // (17): sum m_j (tau_i + tau_j)/(rho_i rho_j) . grad_i W
-      a += (j.m * inv_rr) * ((i.tau + j.tau) * gw);
-      break;
+      return av ? fn(PairModels<ViscosityModel::full_stress, true>{}) : fn(PairModels<ViscosityModel::full_stress, false>{});
     case ViscosityModel::morris1997:
-      // Morris, Fox & Zhu 1997, Eq. (8) with equal viscosities
-      a += (j.m * 2.0 * M.mu * inv_rr * xij.dot(gw) / (r2 + eta2)) * (i.v_visc - j.v_visc);
-      break;
-    case ViscosityModel::none: break;
+      return av ? fn(PairModels<ViscosityModel::morris1997, true>{}) : fn(PairModels<ViscosityModel::morris1997, false>{});
+    case ViscosityModel::none:
+      return av ? fn(PairModels<ViscosityModel::none, true>{}) : fn(PairModels<ViscosityModel::none, false>{});
   }
-  if (M.numerics.alpha > 0.0 || M.numerics.beta > 0.0) {
+}
+
+// Acceleration of fluid particle i due to neighbour j (no gravity), Eqs. (16)-(17) with Monaghan's
+// artificial viscosity or Morris 1997. xij = x_i - x_j, r = |xij|.
+template <class PM>
+inline Vec pair_acceleration(const Models& M, const Side& i, const Side& j, const Vec& xij, const Vec& gw) {
+  // (16): -sum m_j (p_i + p_j)/(rho_i rho_j) grad_i W, with (p_i + p_j)/(rho_i rho_j) written as
+  // (p_i/rho_i)(1/rho_j) + (p_j/rho_j)(1/rho_i)
+  Vec a = -(j.m * (i.p_rho * j.inv_rho + j.p_rho * i.inv_rho)) * gw;
+  const double eta2 = 0.01 * M.h * M.h;
+  if constexpr (PM::viscosity == ViscosityModel::full_stress) {
+    // (17): sum m_j (tau_i + tau_j)/(rho_i rho_j) . grad_i W
+    a += (j.m * i.inv_rho * j.inv_rho) * ((i.tau + j.tau) * gw);
+  } else if constexpr (PM::viscosity == ViscosityModel::morris1997) {
+    // Morris, Fox & Zhu 1997, Eq. (8) with equal viscosities
+    a += (j.m * 2.0 * M.mu * i.inv_rho * j.inv_rho * xij.dot(gw) / (xij.squaredNorm() + eta2)) * (i.v_visc - j.v_visc);
+  }
+  if constexpr (PM::artificial) {
     // Monaghan 1992: Pi_ij = (-alpha c mu_ij + beta mu_ij^2)/rho_bar for approaching pairs. With a
     // solid it sees the solid's own velocity: a stabiliser against interpenetration, not a wall
     // friction (the no-slip ghost velocity would make it one).
     const double vx = (i.v - j.v).dot(xij);
     if (vx < 0.0) {
-      const double mu_ij = M.h * vx / (r2 + eta2);
+      const double mu_ij = M.h * vx / (xij.squaredNorm() + eta2);
       const double rho_bar = 0.5 * (i.rho + j.rho);
       const double Pi = (-M.numerics.alpha * M.eos.c_s * mu_ij + M.numerics.beta * mu_ij * mu_ij) / rho_bar;
       a -= (j.m * Pi) * gw;
@@ -54,22 +75,38 @@ inline Vec pair_acceleration(const Models& M, const Side& i, const Side& j, cons
   return a;
 }
 
+// The diffusion term of a pass: none, Molteni & Colagrossi 2009 or Antuono et al. 2010.
+enum class Diffusion { none, molteni2009, antuono2010 };
+
 // Density rate of fluid particle i due to j: continuity sum m_j v_ij . grad W plus the diffusion
 // term delta h c_s sum psi_ij x_ji . grad_i W / |x_ji|^2 V_j, with
 //   Molteni & Colagrossi 2009:  psi_ij = 2 (rho_j - rho_i)
 //   Antuono et al. 2010:        psi_ij = 2 (rho_j - rho_i) - (<grad rho>_i + <grad rho>_j) . x_ji
 // (a solid neighbour has no gradient of its own: <grad rho>_i stands in for it).
+template <Diffusion D>
 inline double pair_density_rate(const Models& M, const Side& i, const Side& j, const Vec& xij, const Vec& gw,
                                 const Vec& grad_i, const Vec& grad_j) {
   double d = j.m * (i.v - j.v).dot(gw);
-  const double delta = M.numerics.density_diffusion;
-  if (delta > 0.0) {
+  if constexpr (D != Diffusion::none) {
     const double eta2 = 0.01 * M.h * M.h;
     double psi = 2.0 * (j.rho - i.rho);
-    if (M.numerics.diffusion == DensityDiffusion::antuono2010) psi += (grad_i + grad_j).dot(xij);  // x_ji = -x_ij
-    d += delta * M.h * M.eos.c_s * psi * (-xij.dot(gw)) / (xij.squaredNorm() + eta2) * (j.m / j.rho);
+    if constexpr (D == Diffusion::antuono2010) psi += (grad_i + grad_j).dot(xij);  // x_ji = -x_ij
+    d += M.numerics.density_diffusion * M.h * M.eos.c_s * psi * (-xij.dot(gw)) / (xij.squaredNorm() + eta2) *
+         (j.m * j.inv_rho);
   }
   return d;
+}
+
+// 1/rho and p/rho of a particle set, for the pair loops.
+void reciprocals(const std::vector<double>& rho, const std::vector<double>& p, Reciprocals& r) {
+  const std::int64_t n = static_cast<std::int64_t>(rho.size());
+  r.inv_rho.resize(rho.size());
+  r.p_rho.resize(rho.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    r.inv_rho[i] = 1.0 / rho[i];
+    r.p_rho[i] = p[i] * r.inv_rho[i];
+  }
 }
 
 // Renormalised density gradient (Antuono et al. 2010): <grad rho>_i = (M_i^T)^-1 sum_j V_j (rho_j - rho_i) grad_i W,
@@ -80,7 +117,7 @@ void density_gradient(const Models& M, State& S, const Neighbours& N) {
   const auto& Wl = S.walls;
   const auto& B = S.body_particles;
   const std::int64_t n = static_cast<std::int64_t>(F.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static, particle_chunk)
   for (std::int64_t i = 0; i < n; ++i) {
     Mat L = Mat::Zero();
     Vec g = Vec::Zero();
@@ -102,7 +139,7 @@ void density_summation(const Models& M, State& S, const Neighbours& N) {
   const auto& Wl = S.walls;
   const auto& B = S.body_particles;
   const std::int64_t n = static_cast<std::int64_t>(F.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static, particle_chunk)
   for (std::int64_t i = 0; i < n; ++i) {
     double rho = 0.0;
     N.ff.for_each(i, [&](std::uint32_t j, const Vec&, double w, const Vec&) { rho += F.m[j] * w; });
@@ -125,7 +162,7 @@ void extrapolate_ghosts(const Models& M, const FluidParticles& F, const PairList
   const std::int64_t n = static_cast<std::int64_t>(s.size());
   shepard.resize(s.size());
   const double p_floor = M.eos.negative == NegativePressure::clamp ? 0.0 : M.eos.background - 0.5 * M.eos.kappa();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static, particle_chunk)
   for (std::int64_t k = 0; k < n; ++k) {
     double sw = 0.0, sp = 0.0;
     Vec srr = Vec::Zero(), sv = Vec::Zero();
@@ -157,7 +194,7 @@ void fluid_stress(const Models& M, State& S, const Neighbours& N) {
   const auto& Wl = S.walls;
   const auto& B = S.body_particles;
   const std::int64_t n = static_cast<std::int64_t>(F.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static, particle_chunk)
   for (std::int64_t i = 0; i < n; ++i) {
     Mat G = Mat::Zero();
     const Vec vi = F.v[i];
@@ -178,7 +215,7 @@ void fluid_stress(const Models& M, State& S, const Neighbours& N) {
 void extrapolate_stress(const FluidParticles& F, const PairList& to_fluid, SolidParticles& s,
                         const std::vector<double>& shepard) {
   const std::int64_t n = static_cast<std::int64_t>(s.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static, particle_chunk)
   for (std::int64_t k = 0; k < n; ++k) {
     Mat t = Mat::Zero();
     to_fluid.for_each(k, [&](std::uint32_t j, const Vec&, double w, const Vec&) { t += w * F.tau[j]; });
@@ -186,79 +223,105 @@ void extrapolate_stress(const FluidParticles& F, const PairList& to_fluid, Solid
   }
 }
 
-void fluid_rates(const Models& M, State& S, const Neighbours& N) {
+template <class PM>
+void fluid_rates_with(const Models& M, State& S, const Neighbours& N, const Scratch& X) {
   auto& F = S.fluid;
   const auto& Wl = S.walls;
   const auto& B = S.body_particles;
+  const auto& RF = X.fluid_recip;
   const std::int64_t n = static_cast<std::int64_t>(F.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static, particle_chunk)
   for (std::int64_t i = 0; i < n; ++i) {
-    const Side si{F.m[i], F.rho[i], F.p[i], F.tau[i], F.v[i], F.v[i]};
+    const Side si{F.m[i], F.rho[i], RF.inv_rho[i], RF.p_rho[i], F.tau[i], F.v[i], F.v[i]};
     Vec a = M.gravity;
     N.ff.for_each(i, [&](std::uint32_t j, const Vec& xij, double, const Vec& gw) {
       if (j == static_cast<std::uint32_t>(i)) return;
-      const Side sj{F.m[j], F.rho[j], F.p[j], F.tau[j], F.v[j], F.v[j]};
-      a += pair_acceleration(M, si, sj, xij, gw);
+      const Side sj{F.m[j], F.rho[j], RF.inv_rho[j], RF.p_rho[j], F.tau[j], F.v[j], F.v[j]};
+      a += pair_acceleration<PM>(M, si, sj, xij, gw);
     });
-    auto ghost = [&](const SolidParticles& s) {
+    auto ghost = [&](const SolidParticles& s, const Reciprocals& R) {
       return [&](std::uint32_t j, const Vec& xij, double, const Vec& gw) {
-        const Side sj{s.rho[j] * s.volume[j], s.rho[j], s.p[j], s.tau[j], s.v[j], s.v_ghost[j]};
-        a += pair_acceleration(M, si, sj, xij, gw);
+        const Side sj{s.rho[j] * s.volume[j], s.rho[j], R.inv_rho[j], R.p_rho[j], s.tau[j], s.v[j], s.v_ghost[j]};
+        a += pair_acceleration<PM>(M, si, sj, xij, gw);
       };
     };
-    N.fw.for_each(i, ghost(Wl));
-    N.fb.for_each(i, ghost(B));
+    N.fw.for_each(i, ghost(Wl, X.wall_recip));
+    N.fb.for_each(i, ghost(B, X.body_recip));
     F.a[i] = a;
   }
 }
 
-// Continuity with diffusion: D_i at the new positions with the half-step velocities, then
-// rho^{n+1} = rho^n + dt D_i. Density is drifted like position (leapfrog), which keeps the
-// acoustic system stable up to the usual CFL bound.
-void continuity_density(const Models& M, State& S, const Neighbours& N, double dt) {
+void fluid_rates(const Models& M, State& S, const Neighbours& N, const Scratch& X) {
+  with_pair_models(M, [&](auto pm) { fluid_rates_with<decltype(pm)>(M, S, N, X); });
+}
+
+template <Diffusion D>
+void continuity_density_with(const Models& M, State& S, const Neighbours& N, Scratch& X, double dt) {
   auto& F = S.fluid;
   const auto& Wl = S.walls;
   const auto& B = S.body_particles;
+  const auto& RF = X.fluid_recip;
   const std::int64_t n = static_cast<std::int64_t>(F.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static, particle_chunk)
   for (std::int64_t i = 0; i < n; ++i) {
-    const Side si{F.m[i], F.rho[i], F.p[i], F.tau[i], F.v[i], F.v[i]};
+    const Side si{F.m[i], F.rho[i], RF.inv_rho[i], 0.0, F.tau[i], F.v[i], F.v[i]};
     double d = 0.0;
     N.ff.for_each(i, [&](std::uint32_t j, const Vec& xij, double, const Vec& gw) {
       if (j == static_cast<std::uint32_t>(i)) return;
-      const Side sj{F.m[j], F.rho[j], F.p[j], F.tau[j], F.v[j], F.v[j]};
-      d += pair_density_rate(M, si, sj, xij, gw, F.grad_rho[i], F.grad_rho[j]);
+      const Side sj{F.m[j], F.rho[j], RF.inv_rho[j], 0.0, F.tau[j], F.v[j], F.v[j]};
+      d += pair_density_rate<D>(M, si, sj, xij, gw, F.grad_rho[i], F.grad_rho[j]);
     });
-    auto ghost = [&](const SolidParticles& s) {
+    auto ghost = [&](const SolidParticles& s, const Reciprocals& R) {
       return [&](std::uint32_t j, const Vec& xij, double, const Vec& gw) {
-        const Side sj{s.rho[j] * s.volume[j], s.rho[j], s.p[j], s.tau[j], s.v[j], s.v_ghost[j]};
-        d += pair_density_rate(M, si, sj, xij, gw, F.grad_rho[i], F.grad_rho[i]);
+        const Side sj{s.rho[j] * s.volume[j], s.rho[j], R.inv_rho[j], 0.0, s.tau[j], s.v[j], s.v_ghost[j]};
+        d += pair_density_rate<D>(M, si, sj, xij, gw, F.grad_rho[i], F.grad_rho[i]);
       };
     };
-    N.fw.for_each(i, ghost(Wl));
-    N.fb.for_each(i, ghost(B));
+    N.fw.for_each(i, ghost(Wl, X.wall_recip));
+    N.fb.for_each(i, ghost(B, X.body_recip));
     F.drho[i] = d;
   }
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) F.rho[i] += dt * F.drho[i];
 }
 
-// Paper, section 5: a solid particle feels the fluid-force sums over real fluid neighbours only;
-// the pair term is the fluid's own, so the coupling is exactly action-reaction.
-void body_particle_forces(const Models& M, State& S, const Neighbours& N) {
+// Continuity with diffusion: D_i at the new positions with the half-step velocities, then
+// rho^{n+1} = rho^n + dt D_i. Density is drifted like position (leapfrog), which keeps the
+// acoustic system stable up to the usual CFL bound.
+void continuity_density(const Models& M, State& S, const Neighbours& N, Scratch& X, double dt) {
+  // 1/rho of the fluid at the old densities and of the solids at their last ghost state
+  reciprocals(S.fluid.rho, S.fluid.p, X.fluid_recip);
+  reciprocals(S.walls.rho, S.walls.p, X.wall_recip);
+  reciprocals(S.body_particles.rho, S.body_particles.p, X.body_recip);
+  if (M.numerics.density_diffusion <= 0.0) return continuity_density_with<Diffusion::none>(M, S, N, X, dt);
+  if (M.numerics.diffusion == DensityDiffusion::antuono2010)
+    return continuity_density_with<Diffusion::antuono2010>(M, S, N, X, dt);
+  return continuity_density_with<Diffusion::molteni2009>(M, S, N, X, dt);
+}
+
+template <class PM>
+void body_particle_forces_with(const Models& M, State& S, const Neighbours& N, const Scratch& X) {
   const auto& F = S.fluid;
   auto& B = S.body_particles;
+  const auto& RF = X.fluid_recip;
+  const auto& RB = X.body_recip;
   const std::int64_t n = static_cast<std::int64_t>(B.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static, particle_chunk)
   for (std::int64_t k = 0; k < n; ++k) {
-    const Side sk{B.rho[k] * B.volume[k], B.rho[k], B.p[k], B.tau[k], B.v[k], B.v_ghost[k]};
+    const Side sk{B.rho[k] * B.volume[k], B.rho[k], RB.inv_rho[k], RB.p_rho[k], B.tau[k], B.v[k], B.v_ghost[k]};
     Vec f = Vec::Zero();
     N.bf.for_each(k, [&](std::uint32_t j, const Vec& xkj, double, const Vec& gkj) {
-      const Side sj{F.m[j], F.rho[j], F.p[j], F.tau[j], F.v[j], F.v[j]};
-      f -= F.m[j] * pair_acceleration(M, sj, sk, Vec(-xkj), Vec(-gkj));
+      const Side sj{F.m[j], F.rho[j], RF.inv_rho[j], RF.p_rho[j], F.tau[j], F.v[j], F.v[j]};
+      f -= F.m[j] * pair_acceleration<PM>(M, sj, sk, Vec(-xkj), Vec(-gkj));
     });
     B.force[k] = f;
   }
+}
+
+// Paper, section 5: a solid particle feels the fluid-force sums over real fluid neighbours only;
+// the pair term is the fluid's own, so the coupling is exactly action-reaction.
+void body_particle_forces(const Models& M, State& S, const Neighbours& N, const Scratch& X) {
+  with_pair_models(M, [&](auto pm) { body_particle_forces_with<decltype(pm)>(M, S, N, X); });
 }
 
 // Normal spring-dashpot with Coulomb friction between a body particle and any solid particle of
@@ -300,15 +363,16 @@ void contact_forces(const Models& M, State& S, const Neighbours& N, std::vector<
   }
 }
 
-void evaluate_passes(const Models& M, State& S, Neighbours& N, Scratch& X, double dt) {
+void evaluate_passes(const Models& M, State& S, Neighbours& N, Scratch& X, double dt, PhaseClock& clock) {
   if (M.numerics.density == DensityModel::summation) {
     density_summation(M, S, N);
   } else {
     if (M.numerics.diffusion == DensityDiffusion::antuono2010 && M.numerics.density_diffusion > 0.0)
       density_gradient(M, S, N);
-    continuity_density(M, S, N, dt);
+    continuity_density(M, S, N, X, dt);
   }
   equation_of_state(M, S.fluid);
+  clock.lap(X.times.density);
   extrapolate_ghosts(M, S.fluid, N.wf, S.walls, X.shepard_walls);
   extrapolate_ghosts(M, S.fluid, N.bf, S.body_particles, X.shepard_bodies);
   if (M.numerics.viscosity == ViscosityModel::full_stress) {
@@ -316,8 +380,11 @@ void evaluate_passes(const Models& M, State& S, Neighbours& N, Scratch& X, doubl
     extrapolate_stress(S.fluid, N.wf, S.walls, X.shepard_walls);
     extrapolate_stress(S.fluid, N.bf, S.body_particles, X.shepard_bodies);
   }
-  fluid_rates(M, S, N);
-  body_particle_forces(M, S, N);
+  reciprocals(S.fluid.rho, S.fluid.p, X.fluid_recip);
+  reciprocals(S.walls.rho, S.walls.p, X.wall_recip);
+  reciprocals(S.body_particles.rho, S.body_particles.p, X.body_recip);
+  fluid_rates(M, S, N, X);
+  body_particle_forces(M, S, N, X);
   contact_forces(M, S, N, X.contact);
   for (auto& b : S.bodies) {
     gather_body_load(b, S.body_particles, X.contact);
@@ -329,6 +396,7 @@ void evaluate_passes(const Models& M, State& S, Neighbours& N, Scratch& X, doubl
       b.alpha = (b.torque + b.external_torque) / b.inertia;
     }
   }
+  clock.lap(X.times.forces);
 }
 
 }  // namespace
@@ -338,10 +406,12 @@ double contact_stiffness(const Models& M, double particle_mass) {
   return particle_mass * (M.eos.c_s / M.h) * (M.eos.c_s / M.h);
 }
 
-void build_neighbours(const Models& M, const Domain& D, const State& S, Neighbours& N) {
-  N.fluid.build(D, M.support, S.fluid.x);
-  N.walls.build(D, M.support, S.walls.x);
-  N.bodies.build(D, M.support, S.body_particles.x);
+namespace {
+void build_solid_cells_and_pairs(const Models& M, const Domain& D, const State& S, Neighbours& N) {
+  // Cells of a whole support for the solids: most fluid queries find no solid near, and for
+  // them the smaller grid is the cheaper one to skip through.
+  N.walls.build(D, M.support, S.walls.x, 1);
+  N.bodies.build(D, M.support, S.body_particles.x, 1);
   std::visit(
       [&](const auto& W) {
         N.ff.build(W, N.fluid, S.fluid.x, M.support, false);
@@ -352,10 +422,22 @@ void build_neighbours(const Models& M, const Domain& D, const State& S, Neighbou
       },
       M.kernel);
 }
+}  // namespace
+
+void build_neighbours(const Models& M, const Domain& D, const State& S, Neighbours& N) {
+  N.fluid.build(D, M.support, S.fluid.x);
+  build_solid_cells_and_pairs(M, D, S, N);
+}
 
 void evaluate(const Models& M, const Domain& D, State& S, Neighbours& N, Scratch& X, double dt) {
-  build_neighbours(M, D, S, N);
-  evaluate_passes(M, S, N, X, dt);
+  PhaseClock clock;
+  N.fluid.build(D, M.support, S.fluid.x);
+  reorder(S.fluid, N.fluid.order(), X.reorder);
+  N.fluid.adopt_order();
+  build_solid_cells_and_pairs(M, D, S, N);
+  X.times.pairs += N.ff.pairs() + N.fw.pairs() + N.fb.pairs() + N.wf.pairs() + N.bf.pairs();
+  clock.lap(X.times.neighbours);
+  evaluate_passes(M, S, N, X, dt, clock);
 }
 
 double stable_time_step(const Models& M, const State& S) {

@@ -8,10 +8,12 @@
 #include <vector>
 
 #include "core/domain.hpp"
+#include "core/reorder.hpp"
 #include "neighbours/cell_list.hpp"
 #include "neighbours/pair_list.hpp"
 #include "sim/models.hpp"
 #include "sim/state.hpp"
+#include "sim/step_times.hpp"
 
 namespace particula {
 
@@ -22,14 +24,23 @@ struct Neighbours {
   PairList ff, fw, fb, wf, bf;
 };
 
+// 1/rho and p/rho per particle of one set, for the pair loops.
+struct Reciprocals {
+  std::vector<double> inv_rho, p_rho;
+};
+
 struct Scratch {
   std::vector<Vec> contact;    // contact force per body particle [N/m]
   std::vector<double> shepard_walls, shepard_bodies;  // sum of W over fluid neighbours
+  Reciprocals fluid_recip, wall_recip, body_recip;
+  ReorderBuffers reorder;      // for sorting the fluid by cell
+  StepTimes times;             // accumulated by evaluate() and Simulation::step()
 };
 
 void build_neighbours(const Models& models, const Domain& domain, const State& state, Neighbours& n);
 
-// With the continuity equation the density is advanced here by dt (rho^{n+1} = rho^n + dt D,
+// Sorts the fluid particles by cell (neighbours close in memory), builds the neighbour lists and
+// evaluates. With the continuity equation the density is advanced here by dt (rho^{n+1} = rho^n + dt D,
 // D at the new positions with the half-step velocities); dt = 0 evaluates without advancing.
 void evaluate(const Models& models, const Domain& domain, State& state, Neighbours& n, Scratch& scratch, double dt);
 

@@ -37,6 +37,7 @@ void Simulation::update_case(const Case& c) {
 }
 
 void Simulation::step(double dt_limit) {
+  PhaseClock clock;
   const double dt = std::min(state_.dt, dt_limit);
   const double half = 0.5 * dt;
   auto& F = state_.fluid;
@@ -58,8 +59,10 @@ void Simulation::step(double dt_limit) {
     place_body_particles(b, state_.body_particles);
   }
   state_.time += dt;
+  clock.lap(scratch_.times.integration);
 
   evaluate(models_, domain_, state_, neighbours_, scratch_, dt);
+  PhaseClock after;
 
   // kick (half)
 #pragma omp parallel for schedule(static)
@@ -73,6 +76,38 @@ void Simulation::step(double dt_limit) {
   ++state_.step;
   state_.dt = stable_time_step(models_, state_);
   check_stability(models_, domain_, state_);
+  after.lap(scratch_.times.integration);
+}
+
+std::size_t Simulation::pair_interactions() const {
+  const auto& N = neighbours_;
+  return N.ff.pairs() + N.fw.pairs() + N.fb.pairs() + N.wf.pairs() + N.bf.pairs();
+}
+
+namespace {
+template <class T>
+std::size_t held(const std::vector<T>& v) { return v.capacity() * sizeof(T); }
+
+std::size_t held(const SolidParticles& s) {
+  return held(s.x) + held(s.v) + held(s.a_wall) + held(s.volume) + held(s.p) + held(s.rho) + held(s.v_ghost) +
+         held(s.tau);
+}
+}  // namespace
+
+std::size_t Simulation::memory_bytes() const {
+  const auto& F = state_.fluid;
+  const auto& B = state_.body_particles;
+  const auto& N = neighbours_;
+  const auto& X = scratch_;
+  std::size_t b = held(F.x) + held(F.v) + held(F.a) + held(F.m) + held(F.rho) + held(F.drho) + held(F.p) +
+                  held(F.tau) + held(F.grad_rho) + held(F.id);
+  b += held(state_.walls) + held(B) + held(B.body) + held(B.r_body) + held(B.m) + held(B.force);
+  b += N.fluid.bytes() + N.walls.bytes() + N.bodies.bytes();
+  b += N.ff.bytes() + N.fw.bytes() + N.fb.bytes() + N.wf.bytes() + N.bf.bytes();
+  b += held(X.contact) + held(X.shepard_walls) + held(X.shepard_bodies) + held(X.reorder.vec) +
+       held(X.reorder.scalar) + held(X.reorder.mat) + held(X.reorder.id);
+  for (const Reciprocals* r : {&X.fluid_recip, &X.wall_recip, &X.body_recip}) b += held(r->inv_rho) + held(r->p_rho);
+  return b;
 }
 
 Energy Simulation::energy() const {

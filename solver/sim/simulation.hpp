@@ -40,6 +40,14 @@ class Simulation {
   const State& state() const { return state_; }
   State& mutable_state() { return state_; }
 
+  // Wall time per phase and pair interactions, summed over the steps since the last reset.
+  const StepTimes& step_times() const { return scratch_.times; }
+  void reset_step_times() { scratch_.times = StepTimes{}; }
+  // Pair interactions within the support at the last evaluation (all pair lists).
+  std::size_t pair_interactions() const;
+  // Bytes held by the particle stores, cell lists and pair lists (capacity).
+  std::size_t memory_bytes() const;
+
   Energy energy() const;
   ProbeSample sample(const Vec& x) const;
 

@@ -105,10 +105,12 @@ BOOST_AUTO_TEST_CASE(huge_time_step_blows_up_on_the_next_step) {
   const UnstableRun e = expect_unstable([&] { sim.step(); });
   BOOST_TEST(e.step == 2u);
   BOOST_TEST(e.set == "fluid");
-  // The continuity density of particle 0 (a corner of the column) turns negative first.
+  // The continuity density of particle id 0 (a corner of the column) turns negative first; the
+  // index names it in the failing step's order (the set is sorted by cell every step).
   BOOST_TEST(e.check == "density out of range");
-  BOOST_TEST(e.particle == 0u);
-  BOOST_TEST(sim.state().fluid.rho[0] < 0.0);
+  BOOST_TEST(e.id == 0);
+  BOOST_TEST(sim.state().fluid.id[e.particle] == 0);
+  BOOST_TEST(sim.state().fluid.rho[e.particle] < 0.0);
   BOOST_TEST(e.time == sim.state().time);
   BOOST_TEST(e.time > 1.0);
 }
@@ -133,27 +135,30 @@ BOOST_AUTO_TEST_CASE(huge_time_step_from_the_case_file) {
   BOOST_TEST(e.step == sim.state().step);
   BOOST_TEST(sim.state().time > 0.05);
   BOOST_TEST(e.check == "density out of range");
-  BOOST_TEST(e.particle == 0u);
+  BOOST_TEST(e.id == 0);
 }
 
 BOOST_AUTO_TEST_CASE(particle_outside_the_domain_is_reported) {
   Simulation sim = small();
   sim.step();
   const std::size_t i = middle(sim);
+  const std::int32_t id = sim.state().fluid.id[i];
   sim.mutable_state().fluid.x[i] = sim.domain().hi + Vec::Constant(0.5);
   UnstableRun e = expect_unstable([&] { check_stability(sim.models(), sim.domain(), sim.state()); });
   BOOST_TEST(e.check == "left the domain");
   BOOST_TEST(e.set == "fluid");
   BOOST_TEST(e.particle == i);
+  BOOST_TEST(e.id == id);
   BOOST_TEST(e.step == 1u);
-  // Far below the box: a step does not bring it back (no wall is there), and it is still the
-  // lowest failing index.
+  // Far below the box: a step does not bring it back (no wall is there); the step sorts the set
+  // by cell, so the report names it by id, and its index in the new order points at it.
   sim.mutable_state().fluid.x[i] = sim.domain().lo - Vec::Constant(10.0);
   sim.mutable_state().fluid.v[i] = Vec::Zero();
   e = expect_unstable([&] { sim.step(); });
   BOOST_TEST(e.check == "left the domain");
   BOOST_TEST(e.set == "fluid");
-  BOOST_TEST(e.particle == i);
+  BOOST_TEST(e.id == id);
+  BOOST_TEST(sim.state().fluid.id[e.particle] == id);
   BOOST_TEST(e.step == 2u);
 }
 

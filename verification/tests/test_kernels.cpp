@@ -112,3 +112,32 @@ BOOST_AUTO_TEST_CASE(selection_by_name) {
   }
   BOOST_TEST(!make_kernel("gaussian", 0.1, k));
 }
+
+// The fused evaluation the pair lists use must agree with W and (dW/dr)/r everywhere in the
+// support and vanish outside it (f = 0 at r = 0 by convention, where grad W = f x_ij = 0).
+template <class K>
+void check_fused(double h) {
+  const K w(h);
+  const double R = w.support * h;
+  for (int k = 1; k <= 4000; ++k) {
+    const double r = R * (k - 0.5) / 4000.0 * 1.01;
+    double W = 0.0, f = 0.0;
+    w.W_and_f(r, W, f);
+    const double f_ref = w.dW_dr(r) / r;
+    BOOST_TEST_CONTEXT(K::name << " r/h = " << r / h) {
+      BOOST_TEST(std::abs(W - w.W(r)) <= 1e-13 * w.W(0.0));
+      BOOST_TEST(std::abs(f - f_ref) <= 1e-11 * std::abs(w.dW_dr(0.5 * h) / (0.5 * h)));
+    }
+  }
+  double W0 = 0.0, f0 = 1.0;
+  w.W_and_f(0.0, W0, f0);
+  BOOST_TEST(W0 == w.W(0.0));
+  BOOST_TEST(f0 == 0.0);
+}
+
+BOOST_AUTO_TEST_CASE(fused_value_and_gradient_match) {
+  check_fused<CubicSpline>(0.013);
+  check_fused<QuinticSpline>(0.013);
+  check_fused<WendlandC2>(0.013);
+  check_fused<WendlandC4>(0.013);
+}

@@ -1,0 +1,43 @@
+#include "cli/bench_command.hpp"
+
+#include <iostream>
+#include <memory>
+
+#include "bench/bench.hpp"
+#include "cli/exit_codes.hpp"
+#include "io/atomic_file.hpp"
+#include "version.hpp"
+
+namespace particula {
+
+void add_bench_command(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<BenchOptions>();
+  auto json = std::make_shared<std::string>();
+  o->case_path = PARTICULA_SOURCE_DIR "/solver/bench/dam_break_2d.toml";
+  o->particles = {10000, 40000, 160000, 640000};
+  o->threads = {1, 2};
+  auto* cmd = app.add_subcommand("bench", "Benchmark: particle-steps per second on the 2D dam break (or any case)");
+  cmd->add_option("--case", o->case_path, "Case file (default: the 2D dam break benchmark)")->capture_default_str();
+  cmd->add_option("--particles", o->particles, "Fluid particle counts (0: the case's own dx)")
+      ->delimiter(',')
+      ->check(CLI::Range(0L, 100000000L))
+      ->capture_default_str();
+  cmd->add_option("--threads", o->threads, "Thread counts")->delimiter(',')->check(CLI::Range(1, 1024))->capture_default_str();
+  cmd->add_option("--steps", o->steps, "Timed steps per run")->check(CLI::Range(1, 100000000))->capture_default_str();
+  cmd->add_option("--warmup", o->warmup, "Untimed steps before")->check(CLI::Range(0, 1000000))->capture_default_str();
+  cmd->add_option("--repeats", o->repeats, "Runs per point (the median is reported)")->check(CLI::Range(1, 1000))->capture_default_str();
+  cmd->add_option("--set", o->overrides, "Override a case key (repeatable)");
+  cmd->add_option("--json", *json, "Also write the records as JSON to FILE");
+  cmd->callback([o, json, &exit_code]() {
+    std::cerr << "particula bench " << build_revision() << " (" << build_type() << "): " << o->case_path << "\n";
+    const auto records = run_bench(*o, true);
+    std::cout << bench_table(records);
+    if (!json->empty()) {
+      write_text_atomically(*json, bench_json(records, build_revision()));
+      std::cerr << "wrote " << *json << "\n";
+    }
+    exit_code = exit_codes::ok;
+  });
+}
+
+}  // namespace particula
