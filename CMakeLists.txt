@@ -19,14 +19,6 @@ find_package(Threads REQUIRED)
 find_path(TOML11_INCLUDE_DIR toml.hpp REQUIRED)
 find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
 
-# The git revision is stamped into every output (resolved case, reports).
-execute_process(COMMAND git rev-parse --short=12 HEAD
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-  OUTPUT_VARIABLE PARTICULA_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT PARTICULA_GIT_REVISION)
-  set(PARTICULA_GIT_REVISION "unknown")
-endif()
-
 add_compile_options(-Wall -Wextra)
 
 # AddressSanitizer + UndefinedBehaviorSanitizer for every target (scripts/test-sanitizers).

@@ -1,4 +1,9 @@
 configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/version.hpp @ONLY)
+set(PARTICULA_REVISION_CPP ${CMAKE_CURRENT_BINARY_DIR}/generated/revision.cpp)
+add_custom_target(particula_revision
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${PARTICULA_REVISION_CPP} -P ${CMAKE_SOURCE_DIR}/cmake/revision.cmake
+  BYPRODUCTS ${PARTICULA_REVISION_CPP}
+  COMMENT "git revision")
 
 add_library(particula_solver STATIC
   case/case_parser.cpp
@@ -18,7 +23,9 @@ add_library(particula_solver STATIC
   io/checkpoint.cpp
   run/runner.cpp
   bench/bench.cpp
+  ${PARTICULA_REVISION_CPP}
 )
+add_dependencies(particula_solver particula_revision)
 target_include_directories(particula_solver PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated ${TOML11_INCLUDE_DIR} ${HDF5_INCLUDE_DIRS})
 target_link_libraries(particula_solver PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX ${HDF5_C_LIBRARIES})

@@ -55,3 +55,9 @@ endforeach()
 add_test(NAME report.quick
   COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/test-report $<TARGET_FILE:particula> ${CMAKE_BINARY_DIR}/report_test)
 set_tests_properties(report.quick PROPERTIES LABELS report TIMEOUT 600)
+
+# The benchmark command (label `bench`): a tiny run whose records must be complete. Speed itself is
+# measured by `scripts/bench` on an idle machine (docs/performance.md), never by a test.
+add_test(NAME bench.smoke
+  COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/test-bench $<TARGET_FILE:particula> ${CMAKE_BINARY_DIR}/bench_test)
+set_tests_properties(bench.smoke PROPERTIES LABELS bench TIMEOUT 300)

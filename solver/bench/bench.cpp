@@ -155,6 +155,15 @@ std::string bench_table(const std::vector<BenchRecord>& rs) {
   return s.str();
 }
 
+std::string bench_dat(const std::vector<BenchRecord>& rs) {
+  std::ostringstream s;
+  s << "# particles threads particle_steps_per_second ns_per_particle_step\n";
+  for (const auto& r : rs)
+    s << r.particles << " " << r.threads << " " << fmt("%.6g", r.particle_steps_per_second) << " "
+      << fmt("%.6g", 1e9 / r.particle_steps_per_second) << "\n";
+  return s.str();
+}
+
 std::string bench_json(const std::vector<BenchRecord>& rs, const std::string& revision) {
   std::ostringstream s;
   auto num = [](double v) { return std::isfinite(v) ? fmt("%.9g", v) : std::string("null"); };

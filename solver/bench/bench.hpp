@@ -42,6 +42,8 @@ struct BenchRecord {
 std::vector<BenchRecord> run_bench(const BenchOptions& options, bool progress);
 
 std::string bench_table(const std::vector<BenchRecord>& records);
+// Columns: particles threads particle_steps_per_second ns_per_particle_step (one run per line).
+std::string bench_dat(const std::vector<BenchRecord>& records);
 std::string bench_json(const std::vector<BenchRecord>& records, const std::string& revision);
 
 }  // namespace particula

@@ -13,6 +13,7 @@ namespace particula {
 void add_bench_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<BenchOptions>();
   auto json = std::make_shared<std::string>();
+  auto dat = std::make_shared<std::string>();
   o->case_path = PARTICULA_SOURCE_DIR "/solver/bench/dam_break_2d.toml";
   o->particles = {10000, 40000, 160000, 640000};
   o->threads = {1, 2};
@@ -28,13 +29,18 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--repeats", o->repeats, "Runs per point (the median is reported)")->check(CLI::Range(1, 1000))->capture_default_str();
   cmd->add_option("--set", o->overrides, "Override a case key (repeatable)");
   cmd->add_option("--json", *json, "Also write the records as JSON to FILE");
-  cmd->callback([o, json, &exit_code]() {
+  cmd->add_option("--dat", *dat, "Also write particles, threads, particle-steps/s, ns per particle-step to FILE (for gnuplot)");
+  cmd->callback([o, json, dat, &exit_code]() {
     std::cerr << "particula bench " << build_revision() << " (" << build_type() << "): " << o->case_path << "\n";
     const auto records = run_bench(*o, true);
     std::cout << bench_table(records);
     if (!json->empty()) {
       write_text_atomically(*json, bench_json(records, build_revision()));
       std::cerr << "wrote " << *json << "\n";
+    }
+    if (!dat->empty()) {
+      write_text_atomically(*dat, bench_dat(records));
+      std::cerr << "wrote " << *dat << "\n";
     }
     exit_code = exit_codes::ok;
   });
