@@ -33,13 +33,18 @@ struct Shape {
   bool contains(const Vec& x) const;       // tank: inside the wall band
 };
 
-enum class FluidInit { rest, hydrostatic };
+enum class FluidInit { rest, hydrostatic, rigid_rotation };
 
 struct FluidRegion {
   Shape shape;
   FluidInit init = FluidInit::rest;
   double surface = 0.0;  // free-surface height for the hydrostatic start [m]
   Vec velocity = Vec::Zero();
+  // rigid_rotation: v = velocity + omega e_z x (x - centre), p = pressure_at_centre +
+  // rho0 omega^2 |x - centre|^2 / 2 (the pressure that balances the centripetal acceleration).
+  double omega = 0.0;             // [rad/s]
+  Vec centre = Vec::Zero();       // rotation centre [m]
+  double pressure_at_centre = 0.0;  // [Pa]
 };
 
 enum class WallMotion { fixed, rotation };

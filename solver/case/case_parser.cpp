@@ -118,9 +118,16 @@ Case read_case(const TomlValue& root) {
   for (auto& t : top.array_of_tables("fluid_region")) {
     FluidRegion r;
     r.shape = read_shape(t, false);
-    r.init = t.choice("initial", "rest", {"rest", "hydrostatic"}) == "hydrostatic" ? FluidInit::hydrostatic
-                                                                                  : FluidInit::rest;
+    const std::string init = t.choice("initial", "rest", {"rest", "hydrostatic", "rigid_rotation"});
+    r.init = init == "hydrostatic"      ? FluidInit::hydrostatic
+             : init == "rigid_rotation" ? FluidInit::rigid_rotation
+                                        : FluidInit::rest;
     if (r.init == FluidInit::hydrostatic) r.surface = t.number("surface", Range{});
+    if (r.init == FluidInit::rigid_rotation) {
+      r.omega = t.number("omega", Range{});
+      r.centre = t.vec("centre_of_rotation", r.shape.centroid());
+      r.pressure_at_centre = t.number("pressure_at_centre", 0.0, Range{});
+    }
     r.velocity = t.vec("velocity", Vec::Zero());
     t.finish();
     c.fluid_regions.push_back(r);

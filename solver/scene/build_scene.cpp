@@ -101,12 +101,20 @@ Scene build_scene(const Case& c_in, const Models& M) {
         p = M.eos.rho0 * (-M.gravity.y()) * (region.surface - x.y());
         if (x.y() > region.surface) p = 0.0;
       }
+      Vec v = region.velocity;
+      if (region.init == FluidInit::rigid_rotation) {
+        // The rigid-rotation solution of the Navier-Stokes equations: no strain, so no viscous
+        // stress; the pressure gradient rho0 omega^2 r supplies the centripetal acceleration.
+        const Vec r = x - region.centre;
+        v += cross_z(region.omega, r);
+        p = region.pressure_at_centre + 0.5 * M.eos.rho0 * region.omega * region.omega * r.squaredNorm();
+      }
       p += M.eos.background;
       const double rho = M.eos.density(p);
       const std::size_t i = S.fluid.size();
       S.fluid.resize(i + 1);
       S.fluid.x[i] = x;
-      S.fluid.v[i] = region.velocity;
+      S.fluid.v[i] = v;
       S.fluid.rho[i] = rho;
       S.fluid.p[i] = p;
       S.fluid.m[i] = rho * l.volume[k];

@@ -9,6 +9,7 @@ set(PARTICULA_UNIT_TESTS
   test_case_errors
   test_serve_messages
   test_blow_up
+  test_initial_state
 )
 foreach(t ${PARTICULA_UNIT_TESTS})
   add_executable(${t} ${t}.cpp)
