@@ -22,6 +22,9 @@ double probe_peak(MeasureInput&);
 // measures_couette.cpp
 double couette_profile_error(MeasureInput&);
 double couette_torque_error(MeasureInput&);
+// measures_rotation.cpp
+double angular_momentum_change(MeasureInput&);
+double kinetic_energy_change(MeasureInput&);
 // measures_bodies.cpp
 double body_draft_error(MeasureInput&);
 double body_angle_max(MeasureInput&);
