@@ -38,16 +38,57 @@ std::string read_file(const std::filesystem::path& p) {
   return s.str();
 }
 
-// A finished run with the same case text and overrides is kept when reuse is on.
+// The part of a case file a run reads: every line except the tables [levels.*] and
+// [[verify.*]] (the verifier's, which `run` ignores), so that editing a check's tolerance or reason
+// does not make the runs stale. A table lasts until the next table header.
+std::string run_input(const std::string& text) {
+  std::istringstream in(text);
+  std::string line, out;
+  bool skipping = false;
+  while (std::getline(in, line)) {
+    const auto first = line.find_first_not_of(" \t");
+    if (first != std::string::npos && line[first] == '[') {
+      const std::string header = line.substr(first);
+      skipping = header.rfind("[levels.", 0) == 0 || header.rfind("[[verify.", 0) == 0 || header.rfind("[verify", 0) == 0;
+    }
+    if (!skipping) out += line + '\n';
+  }
+  return out;
+}
+
+// A finished run with the same case (less the verifier's tables) and overrides is kept when reuse is on.
 bool finished_with(const std::filesystem::path& dir, const std::string& text, const std::vector<std::string>& overrides,
                    double end_time) {
   try {
     CheckpointMeta m;
     const State s = read_checkpoint(dir / "checkpoint.h5", m);
-    return m.case_text == text && m.overrides == overrides && s.time >= end_time * (1 - 1e-12);
+    return run_input(m.case_text) == run_input(text) && m.overrides == overrides && s.time >= end_time * (1 - 1e-12);
   } catch (const std::exception&) {
     return false;
   }
+}
+
+// The cost of a run (wall time, steps, particles) beside its output, so that a kept run still
+// reports what it cost when it was made.
+void write_run_cost(const std::filesystem::path& dir, double wall_seconds, std::uint64_t steps, std::size_t particles) {
+  std::ostringstream s;
+  s.precision(10);
+  s << "wall_seconds,steps,particles\n" << wall_seconds << ',' << steps << ',' << particles << '\n';
+  write_text_atomically(dir / "run_cost.csv", s.str());
+}
+
+void read_run_cost(const std::filesystem::path& dir, double dx, CaseRuns& stats) {
+  std::ifstream in(dir / "run_cost.csv");
+  std::string header;
+  double wall = 0.0;
+  unsigned long long steps = 0;
+  std::size_t particles = 0;
+  char c1 = 0, c2 = 0;
+  if (!(std::getline(in, header) && in >> wall >> c1 >> steps >> c2 >> particles)) return;
+  stats.dx.push_back(dx);
+  stats.wall_seconds.push_back(wall);
+  stats.steps.push_back(steps);
+  stats.particles.push_back(particles);
 }
 
 bool passes(double v, const std::string& compare, double tol) {
@@ -96,6 +137,7 @@ std::vector<CheckResult> verify_case(const CatalogueCase& c, const VerifyOptions
     std::fflush(stderr);
     if (o.reuse && finished_with(ro.out, text, ro.overrides, resolved.output.end_time)) {
       if (o.progress) std::fprintf(stderr, "kept from an earlier run\n");
+      if (stats) read_run_cost(ro.out, dx, *stats);
     } else {
       std::filesystem::remove_all(ro.out);
       const RunSummary s = run_case(ro);
@@ -103,11 +145,13 @@ std::vector<CheckResult> verify_case(const CatalogueCase& c, const VerifyOptions
         std::fprintf(stderr, "%s, %llu steps, %zu particles, %.1f s\n", s.ok ? "done" : "UNSTABLE",
                      static_cast<unsigned long long>(s.steps), s.fluid + s.walls + s.body_particles, s.wall_seconds);
       if (!s.ok) std::fprintf(stderr, "    %s\n", s.message.c_str());
+      const std::size_t particles = s.fluid + s.walls + s.body_particles;
+      write_run_cost(ro.out, s.wall_seconds, s.steps, particles);
       if (stats) {
         stats->dx.push_back(dx);
         stats->wall_seconds.push_back(s.wall_seconds);
         stats->steps.push_back(s.steps);
-        stats->particles.push_back(s.fluid + s.walls + s.body_particles);
+        stats->particles.push_back(particles);
       }
     }
     runs.emplace_back(resolved, ro.out, dx);
