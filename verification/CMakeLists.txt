@@ -11,6 +11,10 @@ add_library(particula_verify STATIC
   verify/catalogue.cpp
   verify/verifier.cpp
   verify/verify_command.cpp
+  compare/compare_cost.cpp
+  compare/compare_matrix.cpp
+  compare/compare_table.cpp
+  compare/compare_command.cpp
 )
 target_include_directories(particula_verify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CLI11_INCLUDE_DIR})
 target_link_libraries(particula_verify PUBLIC particula_solver particula_analytic)

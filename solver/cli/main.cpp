@@ -7,6 +7,7 @@
 #include "cli/exit_codes.hpp"
 #include "cli/run_command.hpp"
 #include "cli/serve_command.hpp"
+#include "compare/compare_command.hpp"
 #include "report/report_command.hpp"
 #include "verify/verify_command.hpp"
 #include "version.hpp"
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
   add_serve_command(app, exit_code);
   add_verify_command(app, exit_code);
   add_report_command(app, exit_code);
+  add_compare_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
