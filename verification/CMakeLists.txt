@@ -27,6 +27,7 @@ add_library(particula_report STATIC
   report/report_table.cpp
   report/gnuplot.cpp
   report/report_case.cpp
+  report/report_compare.cpp
   report/report_command.cpp
 )
 target_include_directories(particula_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CLI11_INCLUDE_DIR})

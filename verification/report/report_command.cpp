@@ -13,6 +13,7 @@
 
 #include "cli/exit_codes.hpp"
 #include "report/gnuplot.hpp"
+#include "report/report_compare.hpp"
 #include "report/report_case.hpp"
 #include "report/report_data.hpp"
 #include "report/report_table.hpp"
@@ -31,6 +32,7 @@ struct ReportArgs {
   std::string scripts = PARTICULA_SOURCE_DIR "/scripts/plot";
   std::string gnuplot = "gnuplot";
   std::vector<std::string> animate{"dam_break", "falling_rectangle"};
+  std::vector<std::string> compare;  // folders written by `particula compare` (OUT/LEVEL/CASE)
   bool no_animate = false;
   int threads = 0;
   int panels = 6;
@@ -155,11 +157,33 @@ void add_report_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--gnuplot", a->gnuplot, "The gnuplot program")->capture_default_str();
   cmd->add_option("--animate", a->animate, "Cases to animate (GIF of the finest run)")->capture_default_str();
   cmd->add_flag("--no-animate", a->no_animate, "Make no animation");
+  cmd->add_option("--compare", a->compare,
+                  "Instead of the verification report, the comparison report of these `particula compare` folders "
+                  "(OUT/LEVEL/CASE with compare.csv): OUT/compare.pdf");
   cmd->add_option("--threads", a->threads, "Thread count the runs used, for the stamp (0: this machine's OpenMP default)")
       ->check(CLI::Range(0, 1024));
   cmd->add_option("--panels", a->panels, "Snapshots shown per case")->check(CLI::Range(1, 12))->capture_default_str();
   cmd->callback([a, &exit_code]() {
     using namespace report;
+    if (!a->compare.empty()) {
+      for (const std::string& prog : {a->gnuplot, std::string("pdfunite")})
+        if (!have_program(prog)) throw std::runtime_error("'" + prog + "' not found: the report needs gnuplot and poppler-utils");
+      const fs::path out = a->out;
+      fs::create_directories(out);
+      const fs::path log = out / "report.log";
+      fs::remove(log);
+      const Gnuplot g(a->gnuplot, a->scripts, log);
+      const std::string footer = "Particula comparison  ·  report by particula " + std::string(build_revision()) + "  ·  " + now_text();
+      std::vector<fs::path> pages;
+      for (const auto& dir : a->compare) {
+        const auto p = make_compare_pages(dir, out, g, footer);
+        pages.insert(pages.end(), p.begin(), p.end());
+        std::fprintf(stderr, "  compare %s: %zu pages\n", dir.c_str(), p.size());
+      }
+      join_pdfs(pages, out / "compare.pdf", log);
+      std::printf("report: %s (%zu pages)\n", (out / "compare.pdf").string().c_str(), pages.size());
+      return;
+    }
     const fs::path level_dir = fs::path(a->from) / a->level;
     if (!fs::is_directory(level_dir))
       throw std::runtime_error(level_dir.string() + ": no verify output (run particula verify --level " + a->level + " --out " +

@@ -1,0 +1,39 @@
+# compare_error.gp: one figure of a comparison (particula compare), every combination of kernel,
+# viscosity and density on the same log-log axes: the error check's value against dx, or against
+# the wall time of each run (the cost).
+# Input (gnuplot -e):
+#   out, fmt, footer    see common.gp
+#   title, sub          page title and subtitle (\n = new line)
+#   file                data: one index block per combination, columns x value (x: dx or wall s)
+#   n                   the number of combinations; t<i> the title of combination i
+#   xl, yl              axis labels
+#   tol                 the check's tolerance, drawn as a horizontal line (NaN: none)
+load plotdir.'/common.gp'
+set datafile separator whitespace
+set logscale xy
+set format x '%.3g'
+set format y '%.2g'
+set xlabel xl
+set ylabel yl
+set title nl(sub) font ',10'
+set label 1 title at screen 0.02, screen 0.965 left font ',15'
+set tmargin at screen 0.86
+set bmargin at screen 0.1
+set lmargin at screen 0.08
+set rmargin at screen 0.66
+set key outside right top font ',8' spacing 1.0 samplen 2.5
+set style line 1 lc rgb '#1f77b4'
+set style line 2 lc rgb '#d62728'
+set style line 3 lc rgb '#2ca02c'
+set style line 4 lc rgb '#9467bd'
+set style line 5 lc rgb '#ff7f0e'
+set style line 6 lc rgb '#8c564b'
+set style line 7 lc rgb '#e377c2'
+set style line 8 lc rgb '#17becf'
+tolerance = opt("tol", NaN)
+if (tolerance == tolerance && tolerance > 0) {
+  plot for [i=1:n] file index (i - 1) using 1:2 with linespoints lw 1.8 ls ((i - 1) % 8 + 1) pt ((i - 1) / 8 + 5) ps 1.1 title value("t".i), \
+       tolerance with lines lw 1.3 dt (3,3) lc rgb '#000000' title 'tolerance'
+} else {
+  plot for [i=1:n] file index (i - 1) using 1:2 with linespoints lw 1.8 ls ((i - 1) % 8 + 1) pt ((i - 1) / 8 + 5) ps 1.1 title value("t".i)
+}
