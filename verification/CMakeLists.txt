@@ -40,7 +40,7 @@ add_subdirectory(tests)
 # full level (label `full`, for the report; not run by CI).
 # Cases with open findings (checks that fail today, see docs/verification.md) carry the label
 # `open` instead: they run with `ctest -L open`, and CI does not run them until they pass.
-set(PARTICULA_OPEN_CASES taylor_couette taylor_couette_outer dam_break_pressure falling_rectangle)
+set(PARTICULA_OPEN_CASES taylor_couette taylor_couette_outer dam_break_pressure falling_rectangle rotating_cylinder)
 file(GLOB PARTICULA_CASES ${CMAKE_CURRENT_SOURCE_DIR}/cases/*.toml)
 foreach(case_file ${PARTICULA_CASES})
   get_filename_component(case ${case_file} NAME_WE)
@@ -55,6 +55,14 @@ foreach(case_file ${PARTICULA_CASES})
     COMMAND particula verify ${case} --level full --out ${CMAKE_BINARY_DIR}/verify)
   set_tests_properties(full.${case} PROPERTIES LABELS full TIMEOUT 36000)
 endforeach()
+
+# The objectivity check can fail: rotating_disc with the Laplacian viscosity (morris1997) must
+# fail its angular-momentum check (it loses ~5 % in a quarter revolution; full_stress 4e-4).
+add_test(NAME verification.rotating_disc.morris1997_fails
+  COMMAND particula verify rotating_disc --level quick --set numerics.viscosity=morris1997
+          --out ${CMAKE_BINARY_DIR}/verify_morris1997)
+set_tests_properties(verification.rotating_disc.morris1997_fails PROPERTIES LABELS verification TIMEOUT 600
+  PASS_REGULAR_EXPRESSION "angular momentum kept over a quarter revolut[^\n]*FAIL")
 
 # The report (label `report`): a small dam-break verify run, its report, and a check that every
 # expected PDF / PNG / GIF exists and is valid (scripts/test-report).
