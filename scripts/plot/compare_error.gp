@@ -22,18 +22,12 @@ set bmargin at screen 0.1
 set lmargin at screen 0.08
 set rmargin at screen 0.66
 set key outside right top font ',8' spacing 1.0 samplen 2.5
-set style line 1 lc rgb '#1f77b4'
-set style line 2 lc rgb '#d62728'
-set style line 3 lc rgb '#2ca02c'
-set style line 4 lc rgb '#9467bd'
-set style line 5 lc rgb '#ff7f0e'
-set style line 6 lc rgb '#8c564b'
-set style line 7 lc rgb '#e377c2'
-set style line 8 lc rgb '#17becf'
+colours = '#1f77b4 #d62728 #2ca02c #9467bd #ff7f0e #8c564b #e377c2 #17becf'
+colour(i) = word(colours, (i - 1) % 8 + 1)
 tolerance = opt("tol", NaN)
 if (tolerance == tolerance && tolerance > 0) {
-  plot for [i=1:n] file index (i - 1) using 1:2 with linespoints lw 1.8 ls ((i - 1) % 8 + 1) pt ((i - 1) / 8 + 5) ps 1.1 title value("t".i), \
+  plot for [i=1:n] file index (i - 1) using 1:2 with linespoints lw 1.8 lc rgb colour(i) pt ((i - 1) / 8 + 5) ps 1.1 title value("t".i), \
        tolerance with lines lw 1.3 dt (3,3) lc rgb '#000000' title 'tolerance'
 } else {
-  plot for [i=1:n] file index (i - 1) using 1:2 with linespoints lw 1.8 ls ((i - 1) % 8 + 1) pt ((i - 1) / 8 + 5) ps 1.1 title value("t".i)
+  plot for [i=1:n] file index (i - 1) using 1:2 with linespoints lw 1.8 lc rgb colour(i) pt ((i - 1) / 8 + 5) ps 1.1 title value("t".i)
 }

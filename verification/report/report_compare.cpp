@@ -94,13 +94,13 @@ std::vector<fs::path> make_compare_pages(const fs::path& dir, const fs::path& ou
 
   // The table: combination, each check's value (green PASS / red FAIL), order, cost.
   const std::size_t shown = std::min<std::size_t>(names.size(), 6);
-  std::vector<TableColumn> cols{{"kernel / viscosity / density", 0.02, 44, false, 0.25}};
-  double x = 0.28;
-  for (std::size_t j = 0; j < shown; ++j, x += 0.075) cols.push_back({"C" + std::to_string(j + 1), x, 10, true, 0.065});
-  cols.push_back({"order", x, 8, true, 0.05});
-  cols.push_back({"wall [s]", x + 0.06, 10, true, 0.06});
-  cols.push_back({"µs / particle-step", x + 0.13, 12, true, 0.09});
-  cols.push_back({"pairs / step", x + 0.235, 12, true, 0.07});
+  std::vector<TableColumn> cols{{"kernel / viscosity (alpha) / density", 0.02, 38, false, 0.25}};
+  double x = 0.29;
+  for (std::size_t j = 0; j < shown; ++j, x += 0.08) cols.push_back({"C" + std::to_string(j + 1), x, 10, true, 0.07});
+  cols.push_back({"order", x, 8, true, 0.06});
+  cols.push_back({"wall [s]", x + 0.08, 10, true, 0.07});
+  cols.push_back({"µs per particle-step", x + 0.17, 11, true, 0.09});
+  cols.push_back({"pairs per step", x + 0.28, 10, true, 0.09});
   TableWriter t(cols, TableLayout{0.78, 0.06, 0.02, 0.006});
   for (const auto& row : combos.rows) {
     std::vector<Cell> cells{{combos.get(row, "kernel") + " / " + combos.get(row, "viscosity") + " (alpha " +
