@@ -175,8 +175,13 @@ void add_report_command(CLI::App& app, int& exit_code) {
       const Gnuplot g(a->gnuplot, a->scripts, log);
       const std::string footer = "Particula comparison  ·  report by particula " + std::string(build_revision()) + "  ·  " + now_text();
       std::vector<fs::path> pages;
+      std::set<std::string> used;  // two comparisons of one case (e.g. two end times) get their own folders
       for (const auto& dir : a->compare) {
-        const auto p = make_compare_pages(dir, out, g, footer);
+        const fs::path d = fs::path(dir).lexically_normal();
+        std::string name = (d.has_filename() ? d : d.parent_path()).filename().string();
+        for (int k = 2; used.count(name); ++k) name = (d.has_filename() ? d : d.parent_path()).filename().string() + "_" + std::to_string(k);
+        used.insert(name);
+        const auto p = make_compare_pages(dir, out, name, g, footer);
         pages.insert(pages.end(), p.begin(), p.end());
         std::fprintf(stderr, "  compare %s: %zu pages\n", dir.c_str(), p.size());
       }

@@ -70,14 +70,14 @@ std::string short_number(double v) {
 
 }  // namespace
 
-std::vector<fs::path> make_compare_pages(const fs::path& dir, const fs::path& out, const Gnuplot& g,
-                                         const std::string& footer) {
+std::vector<fs::path> make_compare_pages(const fs::path& dir, const fs::path& out, const std::string& name,
+                                         const Gnuplot& g, const std::string& footer) {
   const Rows combos = read_rows(dir / "compare.csv");
   const Rows checks = read_rows(dir / "compare_checks.csv");
   if (combos.rows.empty()) throw std::runtime_error((dir / "compare.csv").string() + ": no combination");
   const std::string case_name = dir.filename().string();
   const std::string level = dir.parent_path().filename().string();
-  const fs::path page_dir = out / "compare" / case_name;
+  const fs::path page_dir = out / "compare" / name;
   fs::create_directories(page_dir / "data");
   std::vector<fs::path> pages;
 

@@ -11,8 +11,9 @@
 
 namespace particula::report {
 
-// Writes OUT/compare/<case>/{table*,error_dx,error_cost}.{png,pdf}; returns the PDF pages.
-std::vector<fs::path> make_compare_pages(const fs::path& compare_dir, const fs::path& out, const Gnuplot& g,
-                                         const std::string& footer);
+// Writes OUT/compare/<name>/{table*,error_dx,error_cost}.{png,pdf}; returns the PDF pages.
+// `name` is the folder under OUT/compare (the case name, made unique by the caller).
+std::vector<fs::path> make_compare_pages(const fs::path& compare_dir, const fs::path& out, const std::string& name,
+                                         const Gnuplot& g, const std::string& footer);
 
 }  // namespace particula::report
