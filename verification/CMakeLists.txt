@@ -40,7 +40,7 @@ add_subdirectory(tests)
 # full level (label `full`, for the report; not run by CI).
 # Cases with open findings (checks that fail today, see docs/verification.md) carry the label
 # `open` instead: they run with `ctest -L open`, and CI does not run them until they pass.
-set(PARTICULA_OPEN_CASES taylor_couette taylor_couette_outer dam_break_pressure falling_rectangle rotating_cylinder)
+set(PARTICULA_OPEN_CASES taylor_couette taylor_couette_outer dam_break_pressure falling_rectangle)
 file(GLOB PARTICULA_CASES ${CMAKE_CURRENT_SOURCE_DIR}/cases/*.toml)
 foreach(case_file ${PARTICULA_CASES})
   get_filename_component(case ${case_file} NAME_WE)

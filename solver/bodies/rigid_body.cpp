@@ -47,6 +47,7 @@ void place_body_particles(const RigidBody& b, BodyParticles& P) {
     P.x[k] = b.X + r;
     P.v[k] = b.V + cross_z(b.omega, r);
     P.a_wall[k] = b.A + cross_z(b.alpha, r) - b.omega * b.omega * r;
+    P.omega[k] = b.omega;
   }
 }
 

@@ -39,6 +39,7 @@ struct SolidParticles {
   std::vector<Vec> x;         // position [m]
   std::vector<Vec> v;         // the solid's own velocity [m/s]
   std::vector<Vec> a_wall;    // the solid's own acceleration, for the pressure extrapolation
+  std::vector<double> omega;  // angular velocity of the solid's rigid motion [1/s] (0 for a fixed wall)
   std::vector<double> volume; // dx^2 [m^2]
   // ghost state, recomputed each evaluation
   std::vector<double> p;      // [Pa]
@@ -48,7 +49,7 @@ struct SolidParticles {
 
   std::size_t size() const { return x.size(); }
   void resize(std::size_t n) {
-    x.resize(n, Vec::Zero()); v.resize(n, Vec::Zero()); a_wall.resize(n, Vec::Zero());
+    x.resize(n, Vec::Zero()); v.resize(n, Vec::Zero()); a_wall.resize(n, Vec::Zero()); omega.resize(n, 0.0);
     volume.resize(n, 0.0); p.resize(n, 0.0); rho.resize(n, 0.0);
     v_ghost.resize(n, Vec::Zero()); tau.resize(n, Mat::Zero());
   }

@@ -14,6 +14,7 @@ void write_solid(H5Writer& h, const std::string& g, const SolidParticles& s) {
   h.write(g + "/x", s.x);
   h.write(g + "/v", s.v);
   h.write(g + "/a_wall", s.a_wall);
+  h.write(g + "/omega", s.omega);
   h.write(g + "/volume", s.volume);
   h.write(g + "/p", s.p);
   h.write(g + "/rho", s.rho);
@@ -25,6 +26,7 @@ void read_solid(const H5Reader& h, const std::string& g, SolidParticles& s) {
   s.x = h.vecs(g + "/x");
   s.v = h.vecs(g + "/v");
   s.a_wall = h.vecs(g + "/a_wall");
+  s.omega = h.doubles(g + "/omega");
   s.volume = h.doubles(g + "/volume");
   s.p = h.doubles(g + "/p");
   s.rho = h.doubles(g + "/rho");

@@ -65,6 +65,7 @@ Scene build_scene(const Case& c_in, const Models& M) {
         const Vec r = l.x[k] - w.centre;
         S.walls.v[i] = cross_z(w.omega, r);
         S.walls.a_wall[i] = -w.omega * w.omega * r;
+        S.walls.omega[i] = w.omega;
       }
       S.walls.v_ghost[i] = S.walls.v[i];
     }

@@ -92,7 +92,7 @@ std::string history_json_locked(const std::vector<double>& t, const std::vector<
 // particle sets gain an array, these sizes change and the insertion falls back to a restart
 // rather than leave the new array out of step.
 constexpr bool particle_layout_known = sizeof(FluidParticles) == 10 * sizeof(std::vector<double>) &&
-                                       sizeof(BodyParticles) == 12 * sizeof(std::vector<double>);
+                                       sizeof(BodyParticles) == 13 * sizeof(std::vector<double>);
 
 constexpr std::size_t max_queue = 256;
 constexpr std::size_t max_history = 4000;
@@ -486,7 +486,7 @@ void LiveController::add_body(const CmdAddBody& b, SessionId from) {
   const auto index = static_cast<std::int32_t>(s.bodies.size());
   for (std::size_t k = 0; k < nb.count; ++k) {
     const std::size_t i = first + k, j = nb.first + k;
-    B.x[i] = np.x[j]; B.v[i] = np.v[j]; B.a_wall[i] = np.a_wall[j]; B.volume[i] = np.volume[j];
+    B.x[i] = np.x[j]; B.v[i] = np.v[j]; B.a_wall[i] = np.a_wall[j]; B.omega[i] = np.omega[j]; B.volume[i] = np.volume[j];
     B.p[i] = np.p[j]; B.rho[i] = np.rho[j]; B.v_ghost[i] = np.v_ghost[j]; B.tau[i] = np.tau[j];
     B.body[i] = index; B.r_body[i] = np.r_body[j]; B.m[i] = np.m[j]; B.force[i] = Vec::Zero();
   }

@@ -155,8 +155,14 @@ void equation_of_state(const Models& M, FluidParticles& F) {
   for (std::int64_t i = 0; i < n; ++i) F.p[i] = M.eos.pressure(F.rho[i]);
 }
 
-// Adami, Hu & Adams 2012, Eqs. (27)-(28): p_w = [sum_f p_f W + (g - a_w) . sum_f rho_f (x_w - x_f) W] / sum_f W,
-// and the no-slip ghost velocity v_g = 2 v_w - sum_f v_f W / sum_f W.
+// Adami, Hu & Adams 2012, Eqs. (27)-(28): p_w = [sum_f p_f W + (g - a_w) . sum_f rho_f (x_w - x_f) W] / sum_f W.
+// No-slip ghost velocity: the fluid's velocity relative to the solid, mirrored. The fluid average
+// v~ = sum_f v_f W / sum_f W sits at x~ = sum_f x_f W / sum_f W, where the solid's rigid motion
+// moves at v_w(x~) = v_w - omega x (x_w - x~); the ghost takes v_w - (v~ - v_w(x~)):
+//   v_g = 2 v_w - v~ - omega x d,   d = sum_f (x_w - x_f) W / sum_f W.
+// For a translating solid (omega = 0) this is Adami et al.'s 2 v_w - v~. For a turning one it
+// keeps fluid in rigid rotation with the solid exactly at rest relative to it; 2 v_w - v~ alone
+// would make the ghost lag (or lead) the fluid by omega |d|, about omega h.
 void extrapolate_ghosts(const Models& M, const FluidParticles& F, const PairList& to_fluid, SolidParticles& s,
                         std::vector<double>& shepard) {
   const std::int64_t n = static_cast<std::int64_t>(s.size());
@@ -165,19 +171,21 @@ void extrapolate_ghosts(const Models& M, const FluidParticles& F, const PairList
 #pragma omp parallel for schedule(static, particle_chunk)
   for (std::int64_t k = 0; k < n; ++k) {
     double sw = 0.0, sp = 0.0;
-    Vec srr = Vec::Zero(), sv = Vec::Zero();
+    Vec srr = Vec::Zero(), sv = Vec::Zero(), sd = Vec::Zero();
     to_fluid.for_each(k, [&](std::uint32_t j, const Vec& xkj, double w, const Vec&) {
       sw += w;
       sp += F.p[j] * w;
       srr += (F.rho[j] * w) * xkj;
       sv += w * F.v[j];
+      sd += w * xkj;
     });
     shepard[k] = sw;
     if (sw > 0.0) {
       const double p = (sp + (M.gravity - s.a_wall[k]).dot(srr)) / sw;
       s.p[k] = std::max(p, p_floor);
       const Vec vbar = sv / sw;
-      s.v_ghost[k] = M.numerics.wall == WallCondition::no_slip ? Vec(2.0 * s.v[k] - vbar) : vbar;
+      s.v_ghost[k] = M.numerics.wall == WallCondition::no_slip ? Vec(2.0 * s.v[k] - vbar - cross_z(s.omega[k], sd / sw))
+                                                               : vbar;
     } else {
       s.p[k] = M.eos.background;
       s.v_ghost[k] = s.v[k];

@@ -345,7 +345,7 @@ void couette_figures(Ctx& x) {
     f.title = "azimuthal velocity v_θ(r)";
     const double R1 = profiles[0].args->number("r_inner", 0), R2 = profiles[0].args->number("r_outer", 1);
     const double nu = x.c.config.fluid.mu / x.c.config.fluid.rho0;
-    f.sub = "finest run (dx = " + num(x.c.finest().dx) + " m), ring means as points; start-up Bessel series as lines; τ = ν t / (R2 - R1)²";
+    f.sub = "finest run (dx = " + num(x.c.finest().dx) + " m): ring means (points), Bessel series (lines); τ = ν t / (R2 - R1)²";
     f.xlabel = "r  [m]";
     f.ylabel = "v_θ  [m/s]";
     std::map<double, fs::path> by_time;
