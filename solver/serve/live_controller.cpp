@@ -298,6 +298,9 @@ void LiveController::apply(const Command& c, SessionId from) {
                    if (bodies[d.body].fixed) return error(from, "body", "body '" + bodies[d.body].name + "' is fixed");
                    drag_[d.body] = Vec(d.x, d.y);
                  },
+                 [&](const CmdQuery&) {
+                   if (sink_) sink_->send_text(from, status_json());
+                 },
                  [&](const CmdRelease& r) {
                    drag_.erase(r.body);
                    auto& bodies = sim_->mutable_state().bodies;
@@ -742,6 +745,34 @@ void LiveController::update_state_json() {
   case_name_ = c.name;
   if (sink_) sink_->send_text(all_sessions, j);
   frame_requested_ = true;
+}
+
+// The run as the solver holds it, for a viewer that asks ({"type":"query"}): the step counter and
+// the parameters are read from the simulation itself, not from the case the page was sent.
+std::string LiveController::status_json() const {
+  const State& s = sim_->state();
+  const Models& m = sim_->models();
+  double sim_rate = 0.0;
+  if (running_ && rate_.size() >= 2) {
+    const double wall = std::chrono::duration<double>(rate_.back().wall - rate_.front().wall).count();
+    if (wall > 0.0) sim_rate = (rate_.back().time - rate_.front().time) / wall;
+  }
+  std::string j = "{\"type\":\"status\",\"step\":" + std::to_string(s.step) + ",\"time\":" + num(s.time);
+  j += ",\"running\":" + std::string(running_ && unstable_.empty() ? "true" : "false");
+  j += ",\"unstable\":" + std::string(unstable_.empty() ? "false" : "true");
+  j += ",\"generation\":" + std::to_string(generation_);
+  j += ",\"bodies\":" + std::to_string(s.bodies.size());
+  j += ",\"particles\":{\"fluid\":" + std::to_string(s.fluid.size()) + ",\"wall\":" + std::to_string(s.walls.size()) +
+       ",\"body\":" + std::to_string(s.body_particles.size()) + "}";
+  j += ",\"sim_rate\":" + num(sim_rate);
+  j += ",\"solver\":{\"fluid.mu\":" + num(m.mu);
+  j += ",\"numerics.artificial_alpha\":" + num(m.numerics.alpha);
+  j += ",\"fluid.sound_speed\":" + num(m.eos.c_s);
+  j += ",\"physics.gravity.y\":" + num(m.gravity.y());
+  j += ",\"numerics.cfl\":" + num(m.numerics.cfl);
+  j += ",\"numerics.density_diffusion\":" + num(m.numerics.density_diffusion);
+  j += "}}";
+  return j;
 }
 
 void LiveController::notice(SessionId to, const std::string& level, const std::string& text) {

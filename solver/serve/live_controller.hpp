@@ -99,6 +99,7 @@ class LiveController {
   void apply_drag_forces();
   void publish(bool record_history);
   void update_state_json();
+  std::string status_json() const;  // the reply to a query
   void notice(SessionId to, const std::string& level, const std::string& text);
   void error(SessionId to, const std::string& field, const std::string& text);
   void reset_pacing();

@@ -422,6 +422,7 @@ Command parse_members(const Members& m) {
   if (t == "reset") { f.only({}); return CmdReset{}; }
   if (t == "revert") { f.only({}); return CmdRevert{}; }
   if (t == "snapshot") { f.only({}); return CmdSnapshot{}; }
+  if (t == "query") { f.only({}); return CmdQuery{}; }
   if (t == "step") {
     f.only({"count"});
     return CmdStep{f.integer_or("count", 1, 1, max_step_count)};
@@ -451,7 +452,7 @@ Command parse_members(const Members& m) {
   }
   reject("type", "type: '" + echo(t) +
                      "' is not a message type (accepted: run, pause, step, reset, revert, snapshot, set, field, "
-                     "pace, add_body, drag, release)");
+                     "pace, add_body, drag, release, query)");
 }
 
 }  // namespace

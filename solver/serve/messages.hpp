@@ -14,6 +14,9 @@
 //   {"type":"add_body", "shape": "rectangle", "x", "y", "width", "height", "angle"?, "density"}
 //   {"type":"add_body", "shape": "circle", "x", "y", "radius", "density"}
 //   {"type":"drag", "body": integer, "x", "y"}   {"type":"release", "body": integer}
+//   {"type":"query"}: answered to this viewer alone with {"type":"status", ...}: the step counter,
+//     the time, the run state, the body and particle counts, the real-time rate and the
+//     parameters as the solver holds them (see LiveController::status_json)
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -78,9 +81,10 @@ struct CmdAddBody {
 };
 struct CmdDrag { int body = 0; double x = 0.0, y = 0.0; };
 struct CmdRelease { int body = 0; };
+struct CmdQuery {};
 
 using Command = std::variant<CmdRun, CmdPause, CmdStep, CmdReset, CmdRevert, CmdSnapshot, CmdSet, CmdField,
-                             CmdPace, CmdAddBody, CmdDrag, CmdRelease>;
+                             CmdPace, CmdAddBody, CmdDrag, CmdRelease, CmdQuery>;
 
 struct MessageError {
   std::string field;    // the offending field ("message" for the message as a whole)

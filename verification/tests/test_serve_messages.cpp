@@ -71,6 +71,7 @@ BOOST_AUTO_TEST_CASE(simple_commands) {
   BOOST_TEST(std::holds_alternative<CmdReset>(accept(R"({"type":"reset"})")));
   BOOST_TEST(std::holds_alternative<CmdRevert>(accept(R"({"type":"revert"})")));
   BOOST_TEST(std::holds_alternative<CmdSnapshot>(accept(R"({"type":"snapshot"})")));
+  BOOST_TEST(std::holds_alternative<CmdQuery>(accept(R"({"type":"query"})")));
   BOOST_TEST(std::get<CmdStep>(accept(R"({"type":"step"})")).count == 1);
   BOOST_TEST(std::get<CmdStep>(accept(R"({"type":"step","count":250})")).count == 250);
   BOOST_TEST(std::get<CmdStep>(accept(R"({"type":"step","count":1e4})")).count == 10000);
@@ -225,6 +226,7 @@ BOOST_AUTO_TEST_CASE(bad_types_and_fields) {
   rejected_naming(R"({"type":1})", "type", {"type"});
   rejected_naming(R"({"type":"explode"})", "type", {"explode", "run, pause"});
   rejected_naming(R"({"type":"run","now":true})", "now", {"now", "run"});
+  rejected_naming(R"({"type":"query","key":"fluid.mu"})", "key", {"key", "query"});
   rejected_naming(R"({"type":"run","type":"pause"})", "type", {"twice"});
 }
 
