@@ -55,3 +55,20 @@ endforeach()
 add_test(NAME report.quick
   COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/test-report $<TARGET_FILE:particula> ${CMAKE_BINARY_DIR}/report_test)
 set_tests_properties(report.quick PROPERTIES LABELS report TIMEOUT 600)
+
+# The live viewer end to end in headless Chromium (label `browser`, verification/browser):
+# particula serve on a free loopback port, the page driven by playwright-core. It needs what
+# scripts/setup installs (Debian's chromium, Node.js 20+, npm ci in verification/browser) and
+# fails with that advice when something is missing.
+find_program(PARTICULA_NODE node)
+if(PARTICULA_NODE)
+  add_test(NAME browser.viewer
+    COMMAND ${PARTICULA_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/viewer.test.js
+            --particula $<TARGET_FILE:particula>
+            --case ${CMAKE_CURRENT_SOURCE_DIR}/cases/falling_rectangle.toml
+            --out ${CMAKE_BINARY_DIR}/browser --threads 2)
+else()
+  add_test(NAME browser.viewer
+    COMMAND sh -c "echo 'browser.viewer: no node found when build/ was configured: install Node.js 20 or later, then run scripts/setup' >&2; exit 1")
+endif()
+set_tests_properties(browser.viewer PROPERTIES LABELS browser TIMEOUT 300)
