@@ -383,8 +383,9 @@
   // ------------------------------------------------------------------------------------------
   // Colours
 
-  // A perceptual blue-to-yellow map (anchors picked by hand, linearly interpolated).
-  const MAP = [[48, 18, 59], [65, 69, 171], [70, 117, 237], [57, 162, 252], [27, 207, 212], [36, 236, 166],
+  // A perceptual blue-to-yellow map (anchors picked by hand, linearly interpolated). Its low end
+  // stays well clear of the dark background, so that fluid at rest is plainly visible.
+  const MAP = [[58, 42, 128], [65, 69, 171], [70, 117, 237], [57, 162, 252], [27, 207, 212], [36, 236, 166],
     [97, 252, 108], [164, 252, 59], [209, 232, 52], [243, 198, 58], [254, 155, 45], [243, 99, 21], [217, 56, 6]];
   const BINS = 64;
   const PALETTE = [];
@@ -802,7 +803,7 @@
     $('st-n').textContent = `${f.n} (${f.nf} fluid, ${f.nw} wall, ${f.nbp} body)`;
     $('st-fps').textContent = String(frameTimes.length);
     $('st-rate').textContent = f.status === 'running' ? f.simRate.toFixed(3) : '0 (paused)';
-    $('st-steps').textContent = f.status === 'running' ? f.stepRate.toFixed(0) : '–';
+    $('st-steps').textContent = f.status === 'running' ? `(${f.stepRate.toFixed(0)} steps/s)` : '';
     setRunStatus(f.status);
     const unit = FIELD_UNITS[f.field];
     $('legend-title').textContent = `fluid ${f.field} [${unit}]`;
