@@ -746,7 +746,11 @@
     g.textAlign = 'center';
     g.textBaseline = 'top';
     const xs = niceStep(x1 - x0, 5);
-    for (let v = Math.ceil(x0 / xs) * xs; v <= x1; v += xs) g.fillText(fmtTick(v, xs), X(v), T + ph + 3 * dpr);
+    for (let v = Math.ceil(x0 / xs) * xs; v <= x1; v += xs) {
+      // the last label stays inside the canvas rather than centred on its tick
+      const text = fmtTick(v, xs), half = g.measureText(text).width / 2;
+      g.fillText(text, Math.min(X(v), W - 2 * dpr - half), T + ph + 3 * dpr);
+    }
     g.textAlign = 'right';
     g.fillText('t [s]', L + pw, 5 * dpr);
     g.textAlign = 'left';
