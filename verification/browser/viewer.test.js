@@ -124,7 +124,8 @@ async function runChecks(page, o, server) {
   };
 
   // A second WebSocket of the page's origin: the test's own line to the server. It keeps the
-  // replies meant for it (status, error); everything it sends is answered in order.
+  // replies meant for it (status, error); ask() waits for the first reply of the expected type
+  // after its message (a query is the only source of status replies).
   const openProbe = () => page.evaluate(() => new Promise((resolve, reject) => {
     const ws = new WebSocket(`ws://${location.host}/ws`);
     window.probe = { ws, replies: [] };
@@ -137,17 +138,18 @@ async function runChecks(page, o, server) {
     ws.onopen = () => resolve(true);
     ws.onerror = () => reject(new Error('the probe WebSocket did not open'));
   }));
-  const ask = (text) => page.evaluate(async (t) => {
+  const ask = (text, type = 'error') => page.evaluate(async ([t, want]) => {
     const p = window.probe, n = p.replies.length;
     if (p.ws.readyState !== WebSocket.OPEN) return { type: 'closed' };
     p.ws.send(t);
     for (const t0 = performance.now(); performance.now() - t0 < 10000;) {
-      if (p.replies.length > n) return p.replies[n];
-      await new Promise((r) => setTimeout(r, 20));
+      const r = p.replies.slice(n).find((m) => m.type === want);
+      if (r) return r;
+      await new Promise((res) => setTimeout(res, 20));
     }
     return null;
-  }, text);
-  const status = () => ask('{"type":"query"}');
+  }, [text, type]);
+  const status = () => ask('{"type":"query"}', 'status');
   const until = async (pred, ms = 15000) => {
     for (const t0 = Date.now(); Date.now() - t0 < ms; await sleep(150)) {
       const s = await status();
