@@ -93,7 +93,7 @@ async function main() {
     page.on('response', (r) => { if (r.status() >= 400) pageErrors.push(`${r.status()} ${r.url()}`); });
     await page.goto(server.url);
     await runChecks(page, o, server);
-    check('the page raised no script errors', pageErrors.length === 0, pageErrors.slice(0, 5));
+    check('the page raised no script errors and no request failed', pageErrors.length === 0, pageErrors.slice(0, 5));
   } catch (e) {
     check('the test ran to its end', false, e.stack || String(e));
   } finally {
