@@ -4,6 +4,7 @@
 // point. O(N) to build, periodic aware, and free of global state: a list describes one particle
 // set inside one box, so a box can later be one rank's subdomain.
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <stdexcept>
 #include <vector>
@@ -27,8 +28,20 @@ class CellList {
   std::size_t size() const { return index_.size(); }
 
  private:
+  // Cell index of coordinate x along d; outside the box: the edge cell, or the wrapped cell when
+  // d is periodic. Only values that fit an int are cast (a cast of a NaN or of a coordinate far
+  // outside the box is undefined): a NaN goes to cell 0, and the step's stability check then stops
+  // the run naming the particle.
   int coord(double x, int d) const {
-    int c = static_cast<int>((x - domain_.lo[d]) * inv_cell_[d]);
+    double s = (x - domain_.lo[d]) * inv_cell_[d];
+    constexpr double cast_limit = 1.0e9;
+    if (std::isnan(s)) {
+      s = 0.0;
+    } else if (!(std::abs(s) < cast_limit)) {
+      if (!domain_.periodic[d]) s = s < 0.0 ? -1.0 : n_[d];
+      else s = std::isfinite(s) ? std::fmod(s, static_cast<double>(n_[d])) : 0.0;
+    }
+    int c = static_cast<int>(s);
     if (c < 0) c = domain_.periodic[d] ? (c % n_[d] + n_[d]) % n_[d] : 0;
     if (c >= n_[d]) c = domain_.periodic[d] ? c % n_[d] : n_[d] - 1;
     return c;

@@ -4,6 +4,8 @@
 #include <boost/test/unit_test.hpp>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <random>
 #include <set>
 
@@ -66,4 +68,24 @@ BOOST_AUTO_TEST_CASE(too_short_periodic_direction_is_rejected) {
   d.periodic = {true, false};
   CellList cells;
   BOOST_CHECK_THROW(cells.build(d, 0.1, {Vec(0.1, 0.1)}), std::invalid_argument);
+}
+
+// A NaN, an infinite or a huge coordinate (a run that blew up, before its stability check) is
+// binned without an out-of-range float-to-int cast (undefined behaviour; the sanitizer build
+// reports it with -fsanitize=float-cast-overflow) and the finite particles keep their neighbours.
+BOOST_AUTO_TEST_CASE(non_finite_and_far_positions_are_binned) {
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  for (const bool periodic : {false, true}) {
+    Domain d;
+    d.hi = Vec(1.0, 1.0);
+    d.periodic = {periodic, periodic};
+    const std::vector<Vec> x{Vec(0.5, 0.5), Vec(0.55, 0.5), Vec(nan, 0.5), Vec(0.5, nan),
+                             Vec(inf, -inf), Vec(1e300, -1e300), Vec(-3e9, 4e9)};
+    CellList cells;
+    cells.build(d, 0.2, x);
+    std::set<std::uint32_t> found;
+    cells.for_each_neighbour(x[0], 0.2, [&](std::uint32_t j, const Vec&, double) { found.insert(j); });
+    BOOST_TEST(found.count(0) == 1u);
+    BOOST_TEST(found.count(1) == 1u);
+  }
 }
