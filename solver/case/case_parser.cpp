@@ -1,7 +1,10 @@
 #include "case/case_parser.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 #include "kernels/kernels.hpp"
 
@@ -225,9 +228,14 @@ void apply_override(TomlValue& root, const std::string& assignment) {
     if (part.empty()) throw CaseError("--set '" + assignment + "': empty key segment");
     const bool last = i + 1 == parts.size();
     if (node->is_array()) {
+      // Digits only: std::stoul alone would read "0x" or " 0" as index 0.
+      const bool digits = std::all_of(part.begin(), part.end(), [](unsigned char ch) { return std::isdigit(ch); });
       std::size_t idx = 0;
-      try { idx = std::stoul(part); } catch (const std::exception&) {
-        throw CaseError("--set '" + assignment + "': '" + part + "' must be an array index");
+      try {
+        if (!digits) throw std::invalid_argument(part);
+        idx = std::stoul(part);
+      } catch (const std::exception&) {
+        throw CaseError("--set '" + assignment + "': '" + part + "' must be an array index (0, 1, ...)");
       }
       if (idx >= node->as_array().size())
         throw CaseError("--set '" + assignment + "': index " + part + " out of range (array has " +

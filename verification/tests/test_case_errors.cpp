@@ -87,4 +87,7 @@ BOOST_AUTO_TEST_CASE(overrides_apply_and_are_validated) {
   BOOST_TEST(contains(e, "[0.9, 3]"), e);
   BOOST_TEST(contains(error_of(test::small_scene(), {"body.3.density=1"}), "out of range"));
   BOOST_TEST(contains(error_of(test::small_scene(), {"nonsense"}), "key=value"));
+  // An array index is digits only: a numeric prefix or a blank is not index 0.
+  for (const char* bad : {"body.0x.density=1", "body. 0.density=1", "body.+0.density=1", "body.x.density=1"})
+    BOOST_TEST(contains(error_of(test::small_scene(), {bad}), "must be an array index"), bad);
 }
