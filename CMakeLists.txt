@@ -29,11 +29,14 @@ endif()
 
 add_compile_options(-Wall -Wextra)
 
-# AddressSanitizer + UndefinedBehaviorSanitizer for every target (scripts/test-sanitizers).
-option(PARTICULA_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+# AddressSanitizer + UndefinedBehaviorSanitizer for every target (scripts/test-sanitizers, which
+# also sets -O1 -g). float-cast-overflow is not part of GCC's -fsanitize=undefined; it is added
+# for the casts of positions to cell indices. No recovery: the first report aborts the program.
+option(PARTICULA_SANITIZE "Build with -fsanitize=address,undefined,float-cast-overflow" OFF)
 if(PARTICULA_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
 endif()
 
 enable_testing()
