@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 namespace particula {
@@ -14,19 +15,20 @@ void CellList::build(const Domain& domain, double radius, const std::vector<Vec>
   // The grid spans the domain along periodic directions and, along the others, only the set's
   // own bounding box (a set filling a corner of a large tank needs few cells); a query finds its
   // cell on the unclamped grid, so one outside the box visits only the cells within reach.
+  // Non-finite positions (a run blowing up, before its stability check) are left out of the box,
+  // and the box never exceeds the domain: particles outside it go to the edge cells.
   Vec lo = domain.lo, hi = domain.hi;
-  if (!x.empty()) {
-    Vec bl = x[0], bh = x[0];
-    for (const auto& p : x) {
+  Vec bl = Vec::Constant(std::numeric_limits<double>::infinity()), bh = -bl;
+  for (const auto& p : x)
+    if (std::isfinite(p.x()) && std::isfinite(p.y())) {
       bl = bl.cwiseMin(p);
       bh = bh.cwiseMax(p);
     }
-    for (int d = 0; d < dim; ++d)
-      if (!domain.periodic[d]) {
-        lo[d] = bl[d];
-        hi[d] = bh[d];
-      }
-  }
+  for (int d = 0; d < dim; ++d)
+    if (!domain.periodic[d] && bl[d] <= bh[d]) {
+      lo[d] = std::clamp(bl[d], domain.lo[d], domain.hi[d]);
+      hi[d] = std::clamp(bh[d], domain.lo[d], domain.hi[d]);
+    }
   std::size_t cells = 1;
   for (int d = 0; d < dim; ++d) {
     const double extent = domain.periodic[d] ? hi[d] - lo[d] : std::max(hi[d] - lo[d], min_cell_size);

@@ -61,9 +61,19 @@ class CellList {
 
  private:
   // The cell of coordinate x along d, for binning: periodic directions wrap, the others clamp
-  // to the edge cells.
+  // to the edge cells. Only values that fit an int are cast (a cast of a NaN or of a coordinate
+  // far outside the box is undefined): a NaN goes to cell 0, and the step's stability check then
+  // stops the run naming the particle.
   int coord(double x, int d) const {
-    int c = static_cast<int>((x - grid_lo_[d]) * inv_cell_[d]);
+    double s = (x - grid_lo_[d]) * inv_cell_[d];
+    constexpr double cast_limit = 1.0e9;
+    if (std::isnan(s)) {
+      s = 0.0;
+    } else if (!(std::abs(s) < cast_limit)) {
+      if (!domain_.periodic[d]) s = s < 0.0 ? -1.0 : n_[d];
+      else s = std::isfinite(s) ? std::fmod(s, static_cast<double>(n_[d])) : 0.0;
+    }
+    int c = static_cast<int>(s);
     if (c < 0) c = domain_.periodic[d] ? (c % n_[d] + n_[d]) % n_[d] : 0;
     if (c >= n_[d]) c = domain_.periodic[d] ? c % n_[d] : n_[d] - 1;
     return c;
