@@ -64,6 +64,15 @@ add_test(NAME verification.rotating_disc.morris1997_fails
 set_tests_properties(verification.rotating_disc.morris1997_fails PROPERTIES LABELS verification TIMEOUT 600
   PASS_REGULAR_EXPRESSION "angular momentum kept over a quarter revolut[^\n]*FAIL")
 
+# A run that goes unstable fails its case, whatever its checks read from the snapshots before
+# the blow-up: the dam break with a density band too narrow for its impact (1.006) must stop
+# each run and report the run checks as failed.
+add_test(NAME verification.unstable_run_fails
+  COMMAND particula verify dam_break --level quick --set limits.density_ratio_max=1.006
+          --out ${CMAKE_BINARY_DIR}/verify_unstable)
+set_tests_properties(verification.unstable_run_fails PROPERTIES LABELS verification TIMEOUT 600
+  PASS_REGULAR_EXPRESSION "run dx_0.00365 reached its end time[^\n]*FAIL")
+
 # The report (label `report`): a small dam-break verify run, its report, and a check that every
 # expected PDF / PNG / GIF exists and is valid (scripts/test-report).
 add_test(NAME report.quick

@@ -121,6 +121,7 @@ std::vector<CheckResult> verify_case(const CatalogueCase& c, const VerifyOptions
   }
   const std::string text = read_file(c.file);
   std::vector<RunOutput> runs;
+  std::vector<CheckResult> unstable;  // one failed check per run that stopped unstable
   for (double dx : level->dx) {
     RunOptions ro;
     ro.case_path = c.file.string();
@@ -145,6 +146,23 @@ std::vector<CheckResult> verify_case(const CatalogueCase& c, const VerifyOptions
         std::fprintf(stderr, "%s, %llu steps, %zu particles, %.1f s\n", s.ok ? "done" : "UNSTABLE",
                      static_cast<unsigned long long>(s.steps), s.fluid + s.walls + s.body_particles, s.wall_seconds);
       if (!s.ok) std::fprintf(stderr, "    %s\n", s.message.c_str());
+      if (!s.ok && !s.interrupted) {
+        // The checks would read only the snapshots written before the blow-up (a start at rest
+        // passes many of them): an unstable run fails its case, whatever the checks say.
+        CheckResult r;
+        r.case_name = c.name;
+        r.check = "run " + dx_label(dx) + " reached its end time";
+        r.measure = "run_completed";
+        r.metric = "level";
+        r.compare = ">=";
+        r.measured = s.time;
+        r.tolerance = resolved.output.end_time;
+        r.reason = "a run that goes unstable proves nothing: its checks would read the snapshots before the blow-up";
+        r.reference = "the case's output.end_time";
+        r.error = s.message;
+        r.pass = false;
+        unstable.push_back(r);
+      }
       const std::size_t particles = s.fluid + s.walls + s.body_particles;
       write_run_cost(ro.out, s.wall_seconds, s.steps, particles);
       if (stats) {
@@ -156,6 +174,7 @@ std::vector<CheckResult> verify_case(const CatalogueCase& c, const VerifyOptions
     }
     runs.emplace_back(resolved, ro.out, dx);
   }
+  results.insert(results.end(), unstable.begin(), unstable.end());
   for (const auto& spec : c.checks) {
     if (!spec.levels.empty() && std::find(spec.levels.begin(), spec.levels.end(), o.level) == spec.levels.end()) continue;
     CheckResult r;
