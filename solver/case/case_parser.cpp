@@ -1,11 +1,14 @@
 #include "case/case_parser.hpp"
 
+#include <cstdio>
+
 #include <algorithm>
 #include <cctype>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
+#include "case/utf8.hpp"
 #include "kernels/kernels.hpp"
 
 namespace particula {
@@ -194,7 +197,18 @@ Case read_case(const TomlValue& root) {
   return c;
 }
 
+// Throws CaseError naming where the text stops being UTF-8.
+void require_utf8(const std::string& text, const std::string& where, bool with_line) {
+  const Utf8Error e = find_invalid_utf8(text);
+  if (e.line == 0) return;
+  char byte[8];
+  std::snprintf(byte, sizeof byte, "0x%02X", e.byte);
+  throw CaseError(where + (with_line ? ":" + std::to_string(e.line) : std::string()) + ": not UTF-8 text (byte " + byte +
+                  " at column " + std::to_string(e.column) + "); a case file and a --set value must be UTF-8");
+}
+
 TomlValue parse_text(const std::string& text, const std::string& name) {
+  require_utf8(text, name, true);
   std::istringstream in(text);
   try {
     return toml::parse<toml::discard_comments, std::map, std::vector>(in, name);
@@ -209,6 +223,7 @@ void apply_override(TomlValue& root, const std::string& assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
     throw CaseError("--set '" + assignment + "': expected key=value, e.g. numerics.dx=0.01");
+  require_utf8(assignment, "--set argument", false);
   const std::string key = assignment.substr(0, eq);
   const std::string text = assignment.substr(eq + 1);
   TomlValue value;

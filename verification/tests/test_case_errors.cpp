@@ -37,6 +37,18 @@ BOOST_AUTO_TEST_CASE(malformed_toml) {
   BOOST_TEST(contains(e, "1"), e);  // the line
 }
 
+// Bytes that are not UTF-8 are refused before the TOML parser reads them (a malformed sequence in
+// an unterminated literal string once made it read past its buffer; found by fuzzing).
+BOOST_AUTO_TEST_CASE(text_that_is_not_utf8) {
+  std::string e = error_of("[fluid]\nrho0 = 1000\nx = ['\xff\xff]\n");
+  BOOST_TEST(contains(e, "bad.toml:3: not UTF-8 text (byte 0xFF at column 7)"), e);
+  e = error_of("[case]\nname = \"caf\xc3\xa9 \xe2\x82\xac\"\n[fluid]\nrho0 = \xc0\xaf\n");  // valid, then an overlong '/'
+  BOOST_TEST(contains(e, "bad.toml:4: not UTF-8 text (byte 0xC0 at column 8)"), e);
+  e = error_of(test::small_scene(), {"case.name=\xed\xa0\x80"});  // a surrogate
+  BOOST_TEST(contains(e, "--set argument: not UTF-8 text (byte 0xED"), e);
+  BOOST_TEST(error_of(replace(test::small_scene(), "[fluid]", "# \xcf\x84 = \xce\xbd t\n[fluid]")).empty());  // UTF-8 comments
+}
+
 BOOST_AUTO_TEST_CASE(unknown_key) {
   const std::string text = replace(test::small_scene(), "mu = 1.0e-3", "mu = 1.0e-3\nviscosity = 2.0");
   const std::string e = error_of(text);
