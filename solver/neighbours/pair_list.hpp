@@ -99,7 +99,7 @@ void PairList::build(const K& W, const CellList& cells, const std::vector<Vec>& 
     if (!has_history_) return std::size_t{0};
     return static_cast<std::size_t>(1.1 * per_query_ * static_cast<double>(first[t + 1] - first[t])) + 64;
   });
-  for (int attempt = 0;; ++attempt) {
+  for (;;) {  // at most twice: a second pass has the measured sizes
     bool overflow = false;
 #pragma omp parallel num_threads(threads) reduction(|| : overflow)
     {
