@@ -28,6 +28,7 @@ add_library(particula_report STATIC
   report/gnuplot.cpp
   report/report_case.cpp
   report/report_compare.cpp
+  report/compare_findings.cpp
   report/report_command.cpp
 )
 target_include_directories(particula_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CLI11_INCLUDE_DIR})

@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "report/compare_findings.hpp"
+#include "io/atomic_file.hpp"
 #include "report/report_data.hpp"
 #include "report/report_table.hpp"
 
@@ -131,6 +133,46 @@ std::vector<fs::path> make_compare_pages(const fs::path& dir, const fs::path& ou
     v.text("file", files[k].string()).text("title", title).text("footer", footer).number("tfont", 8).number("sfont", 8);
     v.text("sub", legend + "\\ngreen: the check passes, red: it fails; cost of the finest run (pairs: mean of its first and last state)");
     const std::string name = "table" + (k ? "_" + std::to_string(k + 1) : "");
+    g.plot("table.gp", v, page_dir / name, {"png"});
+    for (const auto& f : g.plot("table.gp", v, numbered(name), {"pdf"})) pages.push_back(f);
+  }
+
+  // The findings: sentences stated from the table (compare_findings.hpp), as a page and as
+  // findings.md beside the table for the documentation.
+  std::vector<ComparedCombination> compared;
+  for (const auto& row : combos.rows) {
+    ComparedCombination c;
+    c.label = combos.get(row, "combination");
+    c.kernel = combos.get(row, "kernel");
+    c.viscosity = combos.get(row, "viscosity");
+    c.density = combos.get(row, "density");
+    c.stable = combos.get(row, "stable") == "yes";
+    for (const auto& nm : names) {
+      const std::string r = combos.get(row, nm + " result");
+      c.pass.push_back(r == "PASS" ? 1 : r == "FAIL" ? 0 : -1);
+    }
+    c.error = to_number(combos.get(row, "error_finest"));
+    c.order = to_number(combos.get(row, "error_order"));
+    c.us_per_particle_step = 1e6 * to_number(combos.get(row, "seconds_per_particle_step"));
+    compared.push_back(c);
+  }
+  const auto findings = compare_findings(compared, names, error_check);
+  {
+    std::string md = "# Findings: " + case_name + ", level " + level + "\n\nStated from `compare.csv` by `particula report --compare`.\n\n";
+    for (std::size_t k = 0; k < names.size(); ++k) md += "- C" + std::to_string(k + 1) + ": " + names[k] + "\n";
+    md += "\n";
+    for (const auto& f : findings) md += "- " + f + "\n";
+    write_text_atomically(page_dir / "findings.md", md);
+  }
+  TableWriter ft({{"findings, stated from the table above (particula report --compare)", 0.02, 150, false, 0.96}},
+                 TableLayout{0.80, 0.06, 0.019, 0.010});
+  for (const auto& f : findings) ft.add_row({{f}});
+  const auto ffiles = ft.write(page_dir / "data" / "findings");
+  for (std::size_t k = 0; k < ffiles.size(); ++k) {
+    PlotVars v;
+    v.text("file", ffiles[k].string()).text("title", title + ": findings").text("footer", footer).number("tfont", 8).number("sfont", 8);
+    v.text("sub", legend);
+    const std::string name = "findings" + (k ? "_" + std::to_string(k + 1) : "");
     g.plot("table.gp", v, page_dir / name, {"png"});
     for (const auto& f : g.plot("table.gp", v, numbered(name), {"pdf"})) pages.push_back(f);
   }

@@ -10,6 +10,7 @@ set(PARTICULA_UNIT_TESTS
   test_serve_messages
   test_blow_up
   test_initial_state
+  test_compare_findings
 )
 foreach(t ${PARTICULA_UNIT_TESTS})
   add_executable(${t} ${t}.cpp)
@@ -22,6 +23,10 @@ endforeach()
 # The live viewer's message validator, HTTP rules and frame encoder (solver/serve).
 if(TARGET test_serve_messages)
   target_link_libraries(test_serve_messages PRIVATE particula_serve)
+endif()
+# The comparison's written conclusion (verification/report).
+if(TARGET test_compare_findings)
+  target_link_libraries(test_compare_findings PRIVATE particula_report)
 endif()
 # Crash-safe output (label `reliability`, run by scripts/test's second ctest line): SIGKILL at
 # random moments, SIGTERM/SIGINT, a full disk; needs h5dump/h5diff (hdf5-tools).
