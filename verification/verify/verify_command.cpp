@@ -57,7 +57,7 @@ void add_verify_command(CLI::App& app, int& exit_code) {
       for (const auto& c : cases) {
         std::string levels;
         for (const auto& l : c.levels) levels += (levels.empty() ? "" : ", ") + l.name + " x" + std::to_string(l.dx.size());
-        std::printf("%-20s %2zu checks  levels: %-22s %s\n", c.name.c_str(), c.checks.size(), levels.c_str(), c.description.c_str());
+        std::printf("%-20s %2zu checks  levels: %-34s %s\n", c.name.c_str(), c.checks.size(), levels.c_str(), c.description.c_str());
       }
       return;
     }
