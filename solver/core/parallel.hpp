@@ -14,10 +14,12 @@
 
 namespace particula {
 
-// The largest chunk: 2048 particles keep each thread's accesses within runs of 32 KB of a
-// position array (hardware prefetchers stop at page boundaries; chunks of 256 made the
-// streaming loops slower on 2 threads than on 1 at 655 k particles, docs/performance.md).
-inline constexpr int particle_chunk = 2048;
+// The largest chunk: 65536 particles (1 MB of a position array). Memory bandwidth on this
+// project's 2-core machine scales with threads only for long runs of consecutive addresses: a
+// triad over 256 MB arrays with round-robin chunks of 2048 doubles reached 36 GB/s on 2 threads
+// as on 1; chunks of 32768 doubles 63 GB/s, 131072 and more 65-68 GB/s (docs/performance.md).
+// Below 1 M particles the eight chunks per thread of chunk_for set the size.
+inline constexpr int particle_chunk = 65536;
 
 // The chunk of a loop over n particles: particle_chunk, or less for a small set, so that every
 // thread gets at least eight chunks (800 particles on 2 threads: chunks of 50, not one of 800
