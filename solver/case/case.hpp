@@ -89,6 +89,10 @@ struct Numerics {
   double density_diffusion = 0.1;  // delta of the diffusion term
   DensityDiffusion diffusion = DensityDiffusion::antuono2010;
   ViscosityModel viscosity = ViscosityModel::full_stress;
+  // Full stress only: coefficient of the particle-scale stabilisation, the Morris 1997 pair term
+  // on the deviation of v_ij from the particles' own linear fields (docs/method.md); 0: the
+  // paper's Eqs. (17)-(18) alone.
+  double particle_scale_stabilisation = 1.0;
   double alpha = 0.0, beta = 0.0;  // Monaghan 1992 artificial viscosity
   WallCondition wall = WallCondition::no_slip;
   double cfl = 0.25, cfl_viscous = 0.125, cfl_force = 0.25;

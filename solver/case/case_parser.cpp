@@ -94,6 +94,7 @@ Case read_case(const TomlValue& root) {
     n.density_diffusion = t.number("density_diffusion", 0.1, Range::closed(0.0, 1.0));
     n.diffusion = named(t, "diffusion_model", "antuono2010", density_diffusion_names);
     n.viscosity = named(t, "viscosity", "full_stress", viscosity_model_names);
+    n.particle_scale_stabilisation = t.number("particle_scale_stabilisation", 1.0, Range::closed(0.0, 2.0));
     n.alpha = t.number("artificial_alpha", 0.0, Range::closed(0.0, 10.0));
     n.beta = t.number("artificial_beta", 0.0, Range::closed(0.0, 10.0));
     n.wall = named(t, "wall", "no_slip", wall_condition_names);

@@ -14,30 +14,40 @@ namespace {
 
 // What a neighbour j contributes to a fluid particle's sums: its mass as seen by the fluid
 // (ghost mass rho V for solids), density with its reciprocal and p / rho (read from per-pass
-// arrays, so that no pair divides), stress, own velocity and the velocity the viscous terms see
-// (the no-slip ghost velocity for solids).
+// arrays, so that no pair divides), stress, velocity gradient (fluid under full stress; zero
+// otherwise), own velocity and the velocity the viscous terms see (the no-slip ghost velocity
+// for solids).
+const Mat zero_mat = Mat::Zero();
+
 struct Side {
   double m, rho, inv_rho, p_rho;
   const Mat& tau;
+  const Mat& grad_v;
   const Vec& v;
   const Vec& v_visc;
   double omega = 0.0;  // a solid's angular velocity (its rigid motion); 0 for fluid
 };
 
-// The choices a pair loop is specialised for, fixed for a whole pass: the viscosity model and
-// whether Monaghan's artificial viscosity is on. with_pair_models(M, fn) calls
-// fn(PairModels<V, AV>{}) for the models' choice, so the inner loops carry no branch on it.
-template <ViscosityModel V, bool AV>
+// The choices a pair loop is specialised for, fixed for a whole pass: the viscosity model,
+// whether Monaghan's artificial viscosity is on and (full stress) whether the particle-scale
+// stabilisation is. with_pair_models(M, fn) calls fn(PairModels<V, AV, PS>{}) for the models'
+// choice, so the inner loops carry no branch on it.
+template <ViscosityModel V, bool AV, bool PS = false>
 struct PairModels {
   static constexpr ViscosityModel viscosity = V;
   static constexpr bool artificial = AV;
+  static constexpr bool particle_scale = PS;
 };
 
 template <class Fn>
 void with_pair_models(const Models& M, Fn&& fn) {
   const bool av = M.numerics.alpha > 0.0 || M.numerics.beta > 0.0;
+  const bool ps = M.numerics.particle_scale_stabilisation > 0.0;
   switch (M.numerics.viscosity) {
     case ViscosityModel::full_stress:
+      if (ps)
+        return av ? fn(PairModels<ViscosityModel::full_stress, true, true>{})
+                  : fn(PairModels<ViscosityModel::full_stress, false, true>{});
       return av ? fn(PairModels<ViscosityModel::full_stress, true>{}) : fn(PairModels<ViscosityModel::full_stress, false>{});
     case ViscosityModel::morris1997:
       return av ? fn(PairModels<ViscosityModel::morris1997, true>{}) : fn(PairModels<ViscosityModel::morris1997, false>{});
@@ -66,6 +76,22 @@ template <class PM, bool Solid = false>
   } else if constexpr (PM::viscosity == ViscosityModel::full_stress) {
     // (17): sum m_j (tau_i + tau_j)/(rho_i rho_j) . grad_i W
     a += (j.m * i.inv_rho * j.inv_rho) * ((i.tau + j.tau) * gw);
+    if constexpr (PM::particle_scale && !Solid) {
+      // Particle-scale stabilisation (a linear-field-corrected Laplacian): the Morris 1997 pair
+      // term on the deviation of v_ij from the two particles' own linear fields,
+      //   d_ij = v_i - v_j - (grad v_i + grad v_j)/2 . x_ij.
+      // Eqs. (17)-(18) are a product of two first-derivative sums and do not see a velocity
+      // that alternates between neighbouring particle layers (grad v ~ 0 there): that mode was
+      // never damped and spoilt the steady Taylor-Couette profiles. Here it has d_ij = v_ij and
+      // is damped at the Morris term's strength. For a smooth field the midpoint rule gives
+      // v_j - v_i = (grad v_i + grad v_j)/2 . x_ji + O(r^3), so the term vanishes with
+      // resolution; for a rigid rotation grad v is the constant rate where Eq. (18) is exact
+      // (full support), so d_ij = 0 and the term exerts no torque (it stays objective, unlike
+      // the Morris term on v_ij).
+      const Vec d = (i.v_visc - j.v_visc) - 0.5 * ((i.grad_v + j.grad_v) * xij);
+      a += (M.numerics.particle_scale_stabilisation * j.m * 2.0 * M.mu * i.inv_rho * j.inv_rho * xij.dot(gw) /
+            (xij.squaredNorm() + eta2)) * d;
+    }
   } else if constexpr (PM::viscosity == ViscosityModel::morris1997) {
     // Morris, Fox & Zhu 1997, Eq. (8) with equal viscosities
     a += (j.m * 2.0 * M.mu * i.inv_rho * j.inv_rho * xij.dot(gw) / (xij.squaredNorm() + eta2)) * (i.v_visc - j.v_visc);
@@ -223,11 +249,12 @@ void extrapolate_ghosts(const Models& M, const FluidParticles& F, const PairList
 // Eq. (18), grad v_i = sum_j V_j (v_j - v_i) (x) grad_i W (exact for linear fields on a full
 // support, since sum_j V_j (x_j - x_i) (x) grad_i W = I), then tau = mu (grad v + grad v^T) = 2 mu D, the Newtonian stress (the paper's Eq. (13) carries a
 // factor 1/2 that would halve the viscosity; see docs/method.md).
-void fluid_stress(const Models& M, State& S, const Neighbours& N) {
+void fluid_stress(const Models& M, State& S, const Neighbours& N, std::vector<Mat>& grad_v) {
   auto& F = S.fluid;
   const auto& Wl = S.walls;
   const auto& B = S.body_particles;
   const std::int64_t n = static_cast<std::int64_t>(F.size());
+  grad_v.resize(F.size());
 #pragma omp parallel for schedule(static, chunk_for(n))
   for (std::int64_t i = 0; i < n; ++i) {
     Mat G = Mat::Zero();
@@ -241,6 +268,7 @@ void fluid_stress(const Models& M, State& S, const Neighbours& N) {
     N.fb.for_each(i, [&](std::uint32_t j, const Vec&, double, const Vec& gw) {
       G += (B.volume[j] * (B.v_ghost[j] - vi)) * gw.transpose();
     });
+    grad_v[i] = G;
     F.tau[i] = M.mu * (G + G.transpose());
   }
 }
@@ -264,18 +292,21 @@ void fluid_rates_with(const Models& M, State& S, const Neighbours& N, const Scra
   const auto& B = S.body_particles;
   const auto& RF = X.fluid_recip;
   const std::int64_t n = static_cast<std::int64_t>(F.size());
+  // The fluid's velocity gradients, where the stabilisation reads them (filled by fluid_stress)
+  const Mat* G = PM::particle_scale ? X.grad_v.data() : nullptr;
+  auto grad_v = [&](std::int64_t k) -> const Mat& { return PM::particle_scale ? G[k] : zero_mat; };
 #pragma omp parallel for schedule(static, chunk_for(n))
   for (std::int64_t i = 0; i < n; ++i) {
-    const Side si{F.m[i], F.rho[i], RF.inv_rho[i], RF.p_rho[i], F.tau[i], F.v[i], F.v[i]};
+    const Side si{F.m[i], F.rho[i], RF.inv_rho[i], RF.p_rho[i], F.tau[i], grad_v(i), F.v[i], F.v[i]};
     Vec a = M.gravity;
     N.ff.for_each(i, [&](std::uint32_t j, const Vec& xij, double, const Vec& gw) {
       if (j == static_cast<std::uint32_t>(i)) return;
-      const Side sj{F.m[j], F.rho[j], RF.inv_rho[j], RF.p_rho[j], F.tau[j], F.v[j], F.v[j]};
+      const Side sj{F.m[j], F.rho[j], RF.inv_rho[j], RF.p_rho[j], F.tau[j], grad_v(j), F.v[j], F.v[j]};
       a += pair_acceleration<PM>(M, si, sj, xij, gw);
     });
     auto ghost = [&](const SolidParticles& s, const Reciprocals& R) {
       return [&](std::uint32_t j, const Vec& xij, double, const Vec& gw) {
-        const Side sj{s.rho[j] * s.volume[j], s.rho[j], R.inv_rho[j], R.p_rho[j], s.tau[j], s.v[j], s.v_ghost[j], s.omega[j]};
+        const Side sj{s.rho[j] * s.volume[j], s.rho[j], R.inv_rho[j], R.p_rho[j], s.tau[j], zero_mat, s.v[j], s.v_ghost[j], s.omega[j]};
         a += pair_acceleration<PM, true>(M, si, sj, xij, gw);
       };
     };
@@ -298,16 +329,16 @@ void continuity_density_with(const Models& M, State& S, const Neighbours& N, Scr
   const std::int64_t n = static_cast<std::int64_t>(F.size());
 #pragma omp parallel for schedule(static, chunk_for(n))
   for (std::int64_t i = 0; i < n; ++i) {
-    const Side si{F.m[i], F.rho[i], RF.inv_rho[i], 0.0, F.tau[i], F.v[i], F.v[i]};
+    const Side si{F.m[i], F.rho[i], RF.inv_rho[i], 0.0, F.tau[i], zero_mat, F.v[i], F.v[i]};
     double d = 0.0;
     N.ff.for_each(i, [&](std::uint32_t j, const Vec& xij, double, const Vec& gw) {
       if (j == static_cast<std::uint32_t>(i)) return;
-      const Side sj{F.m[j], F.rho[j], RF.inv_rho[j], 0.0, F.tau[j], F.v[j], F.v[j]};
+      const Side sj{F.m[j], F.rho[j], RF.inv_rho[j], 0.0, F.tau[j], zero_mat, F.v[j], F.v[j]};
       d += pair_density_rate<D>(M, si, sj, xij, gw, F.grad_rho[i], F.grad_rho[j]);
     });
     auto ghost = [&](const SolidParticles& s, const Reciprocals& R) {
       return [&](std::uint32_t j, const Vec& xij, double, const Vec& gw) {
-        const Side sj{s.rho[j] * s.volume[j], s.rho[j], R.inv_rho[j], 0.0, s.tau[j], s.v[j], s.v_ghost[j]};
+        const Side sj{s.rho[j] * s.volume[j], s.rho[j], R.inv_rho[j], 0.0, s.tau[j], zero_mat, s.v[j], s.v_ghost[j]};
         d += pair_density_rate<D>(M, si, sj, xij, gw, F.grad_rho[i], F.grad_rho[i]);
       };
     };
@@ -341,11 +372,11 @@ void body_particle_forces_with(const Models& M, State& S, const Neighbours& N, S
   X.moment.resize(B.size());
 #pragma omp parallel for schedule(static, chunk_for(n))
   for (std::int64_t k = 0; k < n; ++k) {
-    const Side sk{B.rho[k] * B.volume[k], B.rho[k], RB.inv_rho[k], RB.p_rho[k], B.tau[k], B.v[k], B.v_ghost[k], B.omega[k]};
+    const Side sk{B.rho[k] * B.volume[k], B.rho[k], RB.inv_rho[k], RB.p_rho[k], B.tau[k], zero_mat, B.v[k], B.v_ghost[k], B.omega[k]};
     Vec f = Vec::Zero();
     double moment = 0.0;
     N.bf.for_each(k, [&](std::uint32_t j, const Vec& xkj, double, const Vec& gkj) {
-      const Side sj{F.m[j], F.rho[j], RF.inv_rho[j], RF.p_rho[j], F.tau[j], F.v[j], F.v[j]};
+      const Side sj{F.m[j], F.rho[j], RF.inv_rho[j], RF.p_rho[j], F.tau[j], zero_mat, F.v[j], F.v[j]};
       const Vec fkj = -F.m[j] * pair_acceleration<PM, true>(M, sj, sk, Vec(-xkj), Vec(-gkj));
       f += fkj;
       moment += cross_scalar(Vec(-xkj), fkj);
@@ -417,7 +448,7 @@ void evaluate_passes(const Models& M, State& S, Neighbours& N, Scratch& X, doubl
   extrapolate_ghosts(M, S.fluid, N.wf, S.walls, X.shepard_walls);
   extrapolate_ghosts(M, S.fluid, N.bf, S.body_particles, X.shepard_bodies);
   if (M.numerics.viscosity == ViscosityModel::full_stress) {
-    fluid_stress(M, S, N);
+    fluid_stress(M, S, N, X.grad_v);
     extrapolate_stress(S.fluid, N.wf, S.walls, X.shepard_walls);
     extrapolate_stress(S.fluid, N.bf, S.body_particles, X.shepard_bodies);
   }

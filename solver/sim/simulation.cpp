@@ -105,7 +105,7 @@ std::size_t Simulation::memory_bytes() const {
   b += held(state_.walls) + held(B) + held(B.body) + held(B.r_body) + held(B.m) + held(B.force);
   b += N.fluid.bytes() + N.walls.bytes() + N.bodies.bytes();
   b += N.ff.bytes() + N.fw.bytes() + N.fb.bytes() + N.wf.bytes() + N.bf.bytes();
-  b += held(X.contact) + held(X.moment) + held(X.shepard_walls) + held(X.shepard_bodies) + X.reorder.bytes();
+  b += held(X.contact) + held(X.moment) + held(X.shepard_walls) + held(X.shepard_bodies) + held(X.grad_v) + X.reorder.bytes();
   for (const Reciprocals* r : {&X.fluid_recip, &X.wall_recip, &X.body_recip}) b += held(r->inv_rho) + held(r->p_rho);
   return b;
 }
