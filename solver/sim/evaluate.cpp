@@ -249,28 +249,41 @@ void extrapolate_ghosts(const Models& M, const FluidParticles& F, const PairList
 // Eq. (18), grad v_i = sum_j V_j (v_j - v_i) (x) grad_i W (exact for linear fields on a full
 // support, since sum_j V_j (x_j - x_i) (x) grad_i W = I), then tau = mu (grad v + grad v^T) = 2 mu D, the Newtonian stress (the paper's Eq. (13) carries a
 // factor 1/2 that would halve the viscosity; see docs/method.md).
-void fluid_stress(const Models& M, State& S, const Neighbours& N, std::vector<Mat>& grad_v) {
+// With the particle-scale stabilisation (Renormalised), grad_v receives the renormalised gradient
+// grad v_i L_i^-1, L_i = sum_j V_j (x_j - x_i) (x) grad_i W, exact for a linear field on any
+// particle arrangement, so that the stabilisation vanishes exactly for a rigid rotation also
+// where the support is not full (a free surface); where L_i is near singular (an isolated
+// particle) the plain sum is used. The stress keeps the paper's plain sum.
+template <bool Renormalised>
+void fluid_stress_with(const Models& M, State& S, const Neighbours& N, std::vector<Mat>& grad_v) {
   auto& F = S.fluid;
   const auto& Wl = S.walls;
   const auto& B = S.body_particles;
   const std::int64_t n = static_cast<std::int64_t>(F.size());
-  grad_v.resize(F.size());
+  if constexpr (Renormalised) grad_v.resize(F.size());
 #pragma omp parallel for schedule(static, chunk_for(n))
   for (std::int64_t i = 0; i < n; ++i) {
     Mat G = Mat::Zero();
+    Mat L = Mat::Zero();
     const Vec vi = F.v[i];
-    N.ff.for_each(i, [&](std::uint32_t j, const Vec&, double, const Vec& gw) {
-      G += ((F.m[j] / F.rho[j]) * (F.v[j] - vi)) * gw.transpose();
-    });
-    N.fw.for_each(i, [&](std::uint32_t j, const Vec&, double, const Vec& gw) {
-      G += (Wl.volume[j] * (Wl.v_ghost[j] - vi)) * gw.transpose();
-    });
-    N.fb.for_each(i, [&](std::uint32_t j, const Vec&, double, const Vec& gw) {
-      G += (B.volume[j] * (B.v_ghost[j] - vi)) * gw.transpose();
-    });
-    grad_v[i] = G;
+    auto add = [&](double V, const Vec& vj, const Vec& xij, const Vec& gw) {
+      G += (V * (vj - vi)) * gw.transpose();
+      if constexpr (Renormalised) L -= (V * xij) * gw.transpose();
+    };
+    N.ff.for_each(i, [&](std::uint32_t j, const Vec& xij, double, const Vec& gw) { add(F.m[j] / F.rho[j], F.v[j], xij, gw); });
+    N.fw.for_each(i, [&](std::uint32_t j, const Vec& xij, double, const Vec& gw) { add(Wl.volume[j], Wl.v_ghost[j], xij, gw); });
+    N.fb.for_each(i, [&](std::uint32_t j, const Vec& xij, double, const Vec& gw) { add(B.volume[j], B.v_ghost[j], xij, gw); });
+    if constexpr (Renormalised) {
+      const double det = L.determinant();
+      grad_v[i] = std::abs(det) > 0.1 ? Mat(G * L.inverse()) : G;
+    }
     F.tau[i] = M.mu * (G + G.transpose());
   }
+}
+
+void fluid_stress(const Models& M, State& S, const Neighbours& N, std::vector<Mat>& grad_v) {
+  if (M.numerics.particle_scale_stabilisation > 0.0) return fluid_stress_with<true>(M, S, N, grad_v);
+  fluid_stress_with<false>(M, S, N, grad_v);
 }
 
 // Solid stress: the Shepard average of the fluid stress around the solid particle.
