@@ -40,7 +40,7 @@ add_subdirectory(tests)
 # full level (label `full`, for the report; not run by CI).
 # Cases with open findings (checks that fail today, see docs/verification.md) carry the label
 # `open` instead: they run with `ctest -L open`, and CI does not run them until they pass.
-set(PARTICULA_OPEN_CASES taylor_couette taylor_couette_outer dam_break_pressure)
+set(PARTICULA_OPEN_CASES dam_break_pressure)
 file(GLOB PARTICULA_CASES ${CMAKE_CURRENT_SOURCE_DIR}/cases/*.toml)
 foreach(case_file ${PARTICULA_CASES})
   get_filename_component(case ${case_file} NAME_WE)
@@ -63,6 +63,14 @@ add_test(NAME verification.rotating_disc.morris1997_fails
           --out ${CMAKE_BINARY_DIR}/verify_morris1997)
 set_tests_properties(verification.rotating_disc.morris1997_fails PROPERTIES LABELS verification TIMEOUT 600
   PASS_REGULAR_EXPRESSION "angular momentum kept over a quarter revolut[^\n]*FAIL")
+
+# The particle-scale stabilisation is what makes the Taylor-Couette steady profile pass: without
+# it (Eqs. (17)-(18) alone) the outer case's steady L2 must fail (3.1 % against 1 %, measured).
+add_test(NAME verification.taylor_couette_outer.unstabilised_fails
+  COMMAND particula verify taylor_couette_outer --level quick --set numerics.particle_scale_stabilisation=0
+          --out ${CMAKE_BINARY_DIR}/verify_unstabilised)
+set_tests_properties(verification.taylor_couette_outer.unstabilised_fails PROPERTIES LABELS verification TIMEOUT 1200
+  PASS_REGULAR_EXPRESSION "steady [(]tau = 1[)], relative L2[^\n]*FAIL")
 
 # A run that goes unstable fails its case, whatever its checks read from the snapshots before
 # the blow-up: the dam break with a density band too narrow for its impact (1.006) must stop
