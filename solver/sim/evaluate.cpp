@@ -85,9 +85,10 @@ template <class PM, bool Solid = false>
       // never damped and spoilt the steady Taylor-Couette profiles. Here it has d_ij = v_ij and
       // is damped at the Morris term's strength. For a smooth field the midpoint rule gives
       // v_j - v_i = (grad v_i + grad v_j)/2 . x_ji + O(r^3), so the term vanishes with
-      // resolution; for a rigid rotation grad v is the constant rate where Eq. (18) is exact
-      // (full support), so d_ij = 0 and the term exerts no torque (it stays objective, unlike
-      // the Morris term on v_ij).
+      // resolution. grad v here is the renormalised gradient (fluid_stress), exact for a linear
+      // field on any arrangement: for a rigid rotation it is the constant rate, d_ij = 0, and
+      // the term exerts no force and no torque, also at a free surface (it stays objective,
+      // unlike the Morris term on v_ij).
       const Vec d = (i.v_visc - j.v_visc) - 0.5 * ((i.grad_v + j.grad_v) * xij);
       a += (M.numerics.particle_scale_stabilisation * j.m * 2.0 * M.mu * i.inv_rho * j.inv_rho * xij.dot(gw) /
             (xij.squaredNorm() + eta2)) * d;
