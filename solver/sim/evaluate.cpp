@@ -165,7 +165,7 @@ void reciprocals(const State& S, Scratch& X) {
 // Renormalised density gradient (Antuono et al. 2010): <grad rho>_i = (M_i^T)^-1 sum_j V_j (rho_j - rho_i) grad_i W,
 // M_i = sum_j V_j (x_j - x_i) (x) grad_i W (= I on a full support). Where M_i is near singular
 // (an isolated particle) the plain sum is used.
-void density_gradient(const Models& M, State& S, const Neighbours& N) {
+void density_gradient(const Models& /*M*/, State& S, const Neighbours& N) {
   auto& F = S.fluid;
   const auto& Wl = S.walls;
   const auto& B = S.body_particles;
@@ -187,7 +187,7 @@ void density_gradient(const Models& M, State& S, const Neighbours& N) {
   }
 }
 
-void density_summation(const Models& M, State& S, const Neighbours& N) {
+void density_summation(const Models& /*M*/, State& S, const Neighbours& N) {
   auto& F = S.fluid;
   const auto& Wl = S.walls;
   const auto& B = S.body_particles;

@@ -15,7 +15,7 @@ namespace {
 struct CompareArgs {
   std::string case_name;
   std::vector<std::string> kernels{"cubic_spline", "quintic_spline", "wendland_c2", "wendland_c4"};
-  std::vector<std::string> viscosities{"full_stress", "morris1997", "artificial", "full_stress_av"};
+  std::vector<std::string> viscosities{"full_stress", "full_stress_plain", "morris1997", "artificial", "full_stress_av"};
   std::vector<std::string> densities{"summation", "continuity"};
   std::vector<std::string> sets;
   std::string level = "quick";
@@ -38,8 +38,9 @@ void add_compare_command(CLI::App& app, int&) {
   cmd->add_option("--kernel", a->kernels, "Kernels: cubic_spline, quintic_spline, wendland_c2, wendland_c4")
       ->delimiter(',')->capture_default_str();
   cmd->add_option("--viscosity", a->viscosities,
-                  "Viscosity variants: full_stress (the paper), morris1997 (Laplacian), artificial (no physical "
-                  "viscosity, Monaghan alpha), full_stress_av (full_stress + a small alpha)")
+                  "Viscosity variants: full_stress (the paper's, with the particle-scale stabilisation: the "
+                  "default), full_stress_plain (the paper's Eqs. 17-18 alone), morris1997 (Laplacian), artificial "
+                  "(no physical viscosity, Monaghan alpha), full_stress_av (full_stress + a small alpha)")
       ->delimiter(',')->capture_default_str();
   cmd->add_option("--density", a->densities, "Density models: summation, continuity")->delimiter(',')->capture_default_str();
   cmd->add_option("--artificial-alpha", a->artificial_alpha, "Monaghan alpha of the `artificial` variant")

@@ -16,7 +16,8 @@ namespace {
 
 const std::vector<std::string> known_kernels{"cubic_spline", "quintic_spline", "wendland_c2", "wendland_c4"};
 const std::vector<std::string> known_densities{"summation", "continuity"};
-const std::vector<std::string> known_viscosities{"full_stress", "morris1997", "artificial", "full_stress_av"};
+const std::vector<std::string> known_viscosities{"full_stress", "full_stress_plain", "morris1997", "artificial",
+                                                  "full_stress_av"};
 
 void require_known(const std::vector<std::string>& names, const std::vector<std::string>& known, const char* what) {
   if (names.empty()) throw std::runtime_error(std::string("no ") + what + " given");
@@ -46,8 +47,10 @@ std::string dx_folder(double dx) {
 std::string Combination::label() const { return kernel + "-" + viscosity.name + "-" + density; }
 
 std::vector<std::string> Combination::overrides() const {
-  return {"numerics.kernel=" + kernel, "numerics.viscosity=" + viscosity.model,
-          "numerics.artificial_alpha=" + number(viscosity.alpha), "numerics.density=" + density};
+  std::vector<std::string> o{"numerics.kernel=" + kernel, "numerics.viscosity=" + viscosity.model,
+                             "numerics.artificial_alpha=" + number(viscosity.alpha), "numerics.density=" + density};
+  if (!viscosity.stabilised) o.push_back("numerics.particle_scale_stabilisation=0");
+  return o;
 }
 
 std::size_t CombinationResult::passed() const {
@@ -66,7 +69,8 @@ std::vector<Combination> combinations(const MatrixOptions& o) {
         c.kernel = k;
         c.density = d;
         c.viscosity.name = v;
-        c.viscosity.model = v == "artificial" ? "none" : v == "full_stress_av" ? "full_stress" : v;
+        c.viscosity.model = v == "artificial" ? "none" : (v == "full_stress_av" || v == "full_stress_plain") ? "full_stress" : v;
+        c.viscosity.stabilised = v != "full_stress_plain";
         c.viscosity.alpha = v == "artificial" ? o.artificial_alpha : v == "full_stress_av" ? o.small_alpha : 0.0;
         out.push_back(c);
       }

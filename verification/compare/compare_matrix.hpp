@@ -12,13 +12,16 @@
 namespace particula::compare {
 
 // A viscosity variant: the physical model and the Monaghan alpha it runs with.
-//   full_stress     the paper's divergence of the full stress tensor, alpha 0
+//   full_stress     the paper's divergence of the full stress tensor with the particle-scale
+//                   stabilisation (docs/method.md; the solver's default), alpha 0
+//   full_stress_plain  the paper's Eqs. (17)-(18) alone (numerics.particle_scale_stabilisation = 0)
 //   morris1997      the Laplacian form of Morris, Fox & Zhu 1997, alpha 0
 //   artificial      no physical viscosity, Monaghan 1992 artificial viscosity only
 //   full_stress_av  full_stress plus a small artificial viscosity
 struct ViscosityVariant {
   std::string name, model;
   double alpha = 0.0;
+  bool stabilised = true;  // the full stress model's particle-scale stabilisation (its default)
 };
 
 struct Combination {
