@@ -693,6 +693,7 @@ void LiveController::update_state_json() {
   j += ",\"physics.gravity.y\":" + num(c.gravity.y());
   j += ",\"numerics.cfl\":" + num(c.numerics.cfl);
   j += ",\"numerics.density_diffusion\":" + num(c.numerics.density_diffusion);
+  j += ",\"numerics.particle_scale_stabilisation\":" + num(c.numerics.particle_scale_stabilisation);
   j += ",\"numerics.kernel\":" + json_string(c.numerics.kernel);
   j += ",\"numerics.viscosity\":" + json_string(name_of(viscosity_model_names, c.numerics.viscosity));
   j += ",\"numerics.density\":" + json_string(name_of(density_model_names, c.numerics.density));
@@ -771,6 +772,7 @@ std::string LiveController::status_json() const {
   j += ",\"physics.gravity.y\":" + num(m.gravity.y());
   j += ",\"numerics.cfl\":" + num(m.numerics.cfl);
   j += ",\"numerics.density_diffusion\":" + num(m.numerics.density_diffusion);
+  j += ",\"numerics.particle_scale_stabilisation\":" + num(m.numerics.particle_scale_stabilisation);
   j += "}}";
   return j;
 }

@@ -28,6 +28,7 @@ const std::vector<NumberParam>& number_params() {
       {"physics.gravity.y", "gravity g_y", "m/s\xc2\xb2", -100.0, 100.0, false},
       {"numerics.cfl", "CFL factor", "", 0.01, 1.0, false},
       {"numerics.density_diffusion", "density diffusion \xce\xb4", "", 0.0, 1.0, false},
+      {"numerics.particle_scale_stabilisation", "full-stress stabilisation", "", 0.0, 2.0, false},
   };
   return table;
 }
