@@ -8,6 +8,7 @@
 #   n                   the number of combinations; t<i> the title of combination i
 #   xl, yl              axis labels
 #   tol                 the check's tolerance, drawn as a horizontal line (NaN: none)
+#   xt                  optional: the x tics, comma-separated (the resolutions)
 load plotdir.'/common.gp'
 set datafile separator whitespace
 set logscale xy
@@ -15,13 +16,23 @@ set format x '%.3g'
 set format y '%.2g'
 set xlabel xl
 set ylabel yl
-set title nl(sub) font ',10'
+set label 2 nl(sub) at screen 0.02, screen 0.925 left font ',10'
 set label 1 title at screen 0.02, screen 0.965 left font ',15'
 set tmargin at screen 0.86
 set bmargin at screen 0.1
 set lmargin at screen 0.08
 set rmargin at screen 0.66
 set key outside right top font ',8' spacing 1.0 samplen 2.5
+# Many combinations (a whole matrix, 40): a smaller key in two columns beside a narrower plot.
+if (n > 20) {
+  set rmargin at screen 0.37
+  set key outside right top font ',6.5' spacing 0.8 samplen 1.5 maxrows (n + 2) / 2 + 1
+}
+# The data's own range on the x axis (a log axis otherwise widens to whole decades), with a
+# tic at each value given in xt (the resolutions), where the range is less than a decade.
+set autoscale xfix
+set offsets graph 0.06, graph 0.06, 0, 0
+if (exists("xt")) eval('set xtics ('.xt.')')
 colours = '#1f77b4 #d62728 #2ca02c #9467bd #ff7f0e #8c564b #e377c2 #17becf'
 colour(i) = word(colours, (i - 1) % 8 + 1)
 tolerance = opt("tol", NaN)

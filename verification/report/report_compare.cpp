@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -179,6 +180,7 @@ std::vector<fs::path> make_compare_pages(const fs::path& dir, const fs::path& ou
 
   // The figures: the error check's value per resolution, against dx and against the run's wall time.
   std::ostringstream by_dx, by_cost;
+  std::set<double> all_dx;
   PlotVars common;
   int n = 0;
   double tolerance = NAN;
@@ -201,6 +203,7 @@ std::vector<fs::path> make_compare_pages(const fs::path& dir, const fs::path& ou
       points[dx[k]] = {wall, values[k]};
     }
     for (const auto& [d, p] : points) {
+      all_dx.insert(d);
       if (p.second > 0) by_dx << d << ' ' << p.second << '\n';
       if (p.second > 0 && p.first > 0) by_cost << p.first << ' ' << p.second << '\n';
     }
@@ -215,6 +218,11 @@ std::vector<fs::path> make_compare_pages(const fs::path& dir, const fs::path& ou
   std::ofstream(page_dir / "data" / "error_cost.dat") << by_cost.str();
   common.integer("n", n).text("footer", footer).text("yl", error_check).number("tol", tolerance);
   PlotVars a = common;
+  {
+    std::string xt;
+    for (double d : all_dx) xt += (xt.empty() ? "" : ", ") + short_number(d);
+    if (!xt.empty()) a.text("xt", xt);
+  }
   a.text("file", (page_dir / "data" / "error_dx.dat").string()).text("xl", "dx [m]").text("title", title + ": error against dx");
   a.text("sub", error_check + "\\nevery combination; values <= 0 are not drawn on the log axis");
   g.plot("compare_error.gp", a, page_dir / "error_dx", {"png"});
