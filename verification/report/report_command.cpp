@@ -83,14 +83,14 @@ std::vector<report::fs::path> summary_pages(const std::vector<Summary>& cases, c
   std::size_t checks = 0, passed = 0;
   for (const auto& c : cases) { checks += c.checks; passed += c.passed; }
   TableWriter t({{"case", 0.02, 20, false, 0.14},
-                 {"description", 0.165, 42, false, 0.27},
+                 {"description", 0.165, 48, false, 0.27},
                  {"variant (kernel / viscosity / density)", 0.445, 26, false, 0.17},
                  {"resolutions dx [m]", 0.625, 20, false, 0.13},
                  {"checks", 0.76, 8, true, 0.045},
                  {"pass", 0.815, 8, true, 0.045},
                  {"fail", 0.87, 8, true, 0.045},
                  {"result", 0.935, 8, false, 0.05}},
-                TableLayout{0.84, 0.06, 0.024, 0.008});
+                TableLayout{0.84, 0.06, 0.021, 0.008});
   for (const auto& c : cases) {
     const bool ok = c.error.empty() && c.passed == c.checks;
     t.add_row({{c.name, CellStyle::bold},
