@@ -129,14 +129,20 @@ std::vector<fs::path> make_compare_pages(const fs::path& dir, const fs::path& ou
     return page_dir / "pages" / (n + name);
   };
   fs::remove_all(page_dir / "pages");
-  for (std::size_t k = 0; k < files.size(); ++k) {
-    PlotVars v;
-    v.text("file", files[k].string()).text("title", title).text("footer", footer).number("tfont", 8).number("sfont", 8);
-    v.text("sub", legend + "\\ngreen: the check passes, red: it fails; cost of the finest run (pairs: mean of its first and last state)");
-    const std::string name = "table" + (k ? "_" + std::to_string(k + 1) : "");
-    g.plot("table.gp", v, page_dir / name, {"png"});
-    for (const auto& f : g.plot("table.gp", v, numbered(name), {"pdf"})) pages.push_back(f);
-  }
+  // Table pages (table.gp), PNG beside the report and PDF among its pages: stem, stem_2, ...
+  auto table_pages = [&](const std::vector<fs::path>& page_files, const std::string& stem, const std::string& page_title,
+                         const std::string& sub) {
+    for (std::size_t k = 0; k < page_files.size(); ++k) {
+      PlotVars v;
+      v.text("file", page_files[k].string()).text("title", page_title).text("footer", footer).number("tfont", 8).number("sfont", 8);
+      v.text("sub", sub);
+      const std::string name = stem + (k ? "_" + std::to_string(k + 1) : "");
+      g.plot("table.gp", v, page_dir / name, {"png"});
+      for (const auto& f : g.plot("table.gp", v, numbered(name), {"pdf"})) pages.push_back(f);
+    }
+  };
+  table_pages(files, "table", title,
+              legend + "\\ngreen: the check passes, red: it fails; cost of the finest run (pairs: mean of its first and last state)");
 
   // The findings: sentences stated from the table (compare_findings.hpp), as a page and as
   // findings.md beside the table for the documentation.
@@ -168,15 +174,7 @@ std::vector<fs::path> make_compare_pages(const fs::path& dir, const fs::path& ou
   TableWriter ft({{"findings, stated from the table above (particula report --compare)", 0.02, 150, false, 0.96}},
                  TableLayout{0.80, 0.06, 0.019, 0.010});
   for (const auto& f : findings) ft.add_row({{f}});
-  const auto ffiles = ft.write(page_dir / "data" / "findings");
-  for (std::size_t k = 0; k < ffiles.size(); ++k) {
-    PlotVars v;
-    v.text("file", ffiles[k].string()).text("title", title + ": findings").text("footer", footer).number("tfont", 8).number("sfont", 8);
-    v.text("sub", legend);
-    const std::string name = "findings" + (k ? "_" + std::to_string(k + 1) : "");
-    g.plot("table.gp", v, page_dir / name, {"png"});
-    for (const auto& f : g.plot("table.gp", v, numbered(name), {"pdf"})) pages.push_back(f);
-  }
+  table_pages(ft.write(page_dir / "data" / "findings"), "findings", title + ": findings", legend);
 
   // The figures: the error check's value per resolution, against dx and against the run's wall time.
   std::ostringstream by_dx, by_cost;
