@@ -59,23 +59,30 @@ void with_pair_models(const Models& M, Fn&& fn) {
 // Acceleration of fluid particle i due to neighbour j (no gravity), Eqs. (16)-(17) with Monaghan's
 // artificial viscosity or Morris 1997. xij = x_i - x_j, r = |xij|. Solid: j is a wall or body
 // particle (its viscous term differs for full stress with no-slip, below).
+// Written for the pair loops, the hottest code of a step: one reciprocal 1/(r^2 + eta^2) serves
+// every viscous term, and the terms along grad_i W (pressure, artificial viscosity) are gathered
+// into one scalar before they multiply it.
 template <class PM, bool Solid = false>
 [[gnu::always_inline]] inline Vec pair_acceleration(const Models& M, const Side& i, const Side& j, const Vec& xij, const Vec& gw) {
+  const double eta2 = 0.01 * M.h * M.h;
+  const double inv_r2 = 1.0 / (xij.squaredNorm() + eta2);
+  const double mrr = j.m * i.inv_rho * j.inv_rho;  // m_j / (rho_i rho_j)
+  // The Morris et al. 1997 pair factor, 2 mu m_j x_ij . grad_i W / (rho_i rho_j (r^2 + eta^2))
+  const double morris = 2.0 * M.mu * mrr * xij.dot(gw) * inv_r2;
   // (16): -sum m_j (p_i + p_j)/(rho_i rho_j) grad_i W, with (p_i + p_j)/(rho_i rho_j) written as
   // (p_i/rho_i)(1/rho_j) + (p_j/rho_j)(1/rho_i)
-  Vec a = -(j.m * (i.p_rho * j.inv_rho + j.p_rho * i.inv_rho)) * gw;
-  const double eta2 = 0.01 * M.h * M.h;
+  double along = -(j.m * (i.p_rho * j.inv_rho + j.p_rho * i.inv_rho));
+  Vec a = Vec::Zero();
   if (PM::viscosity == ViscosityModel::full_stress && Solid && M.numerics.wall == WallCondition::no_slip) {
     // Fluid-solid pair of the full stress model: the Morris et al. 1997 pair term on the fluid's
     // velocity relative to the no-slip ghost, less the solid's own rigid rotation carried from
     // x_j to x_i (j.omega x xij), which has no strain and so must exert no stress. For the
     // simple shear next to a wall it equals Eq. (17) with the exact wall stress pair by pair;
     // unlike Eq. (17) with a ghost stress averaged from the fluid, it ties the fluid to the wall.
-    const Vec vrel = i.v_visc - j.v_visc - cross_z(j.omega, xij);
-    a += (j.m * 2.0 * M.mu * i.inv_rho * j.inv_rho * xij.dot(gw) / (xij.squaredNorm() + eta2)) * vrel;
+    a = morris * (i.v_visc - j.v_visc - cross_z(j.omega, xij));
   } else if constexpr (PM::viscosity == ViscosityModel::full_stress) {
     // (17): sum m_j (tau_i + tau_j)/(rho_i rho_j) . grad_i W
-    a += (j.m * i.inv_rho * j.inv_rho) * ((i.tau + j.tau) * gw);
+    a = mrr * ((i.tau + j.tau) * gw);
     if constexpr (PM::particle_scale && !Solid) {
       // Particle-scale stabilisation (a linear-field-corrected Laplacian): the Morris 1997 pair
       // term on the deviation of v_ij from the two particles' own linear fields,
@@ -90,12 +97,11 @@ template <class PM, bool Solid = false>
       // the term exerts no force and no torque, also at a free surface (it stays objective,
       // unlike the Morris term on v_ij).
       const Vec d = (i.v_visc - j.v_visc) - 0.5 * ((i.grad_v + j.grad_v) * xij);
-      a += (M.numerics.particle_scale_stabilisation * j.m * 2.0 * M.mu * i.inv_rho * j.inv_rho * xij.dot(gw) /
-            (xij.squaredNorm() + eta2)) * d;
+      a += (M.numerics.particle_scale_stabilisation * morris) * d;
     }
   } else if constexpr (PM::viscosity == ViscosityModel::morris1997) {
     // Morris, Fox & Zhu 1997, Eq. (8) with equal viscosities
-    a += (j.m * 2.0 * M.mu * i.inv_rho * j.inv_rho * xij.dot(gw) / (xij.squaredNorm() + eta2)) * (i.v_visc - j.v_visc);
+    a = morris * (i.v_visc - j.v_visc);
   }
   if constexpr (PM::artificial) {
     // Monaghan 1992: Pi_ij = (-alpha c mu_ij + beta mu_ij^2)/rho_bar for approaching pairs. With a
@@ -103,13 +109,12 @@ template <class PM, bool Solid = false>
     // friction (the no-slip ghost velocity would make it one).
     const double vx = (i.v - j.v).dot(xij);
     if (vx < 0.0) {
-      const double mu_ij = M.h * vx / (xij.squaredNorm() + eta2);
-      const double rho_bar = 0.5 * (i.rho + j.rho);
-      const double Pi = (-M.numerics.alpha * M.eos.c_s * mu_ij + M.numerics.beta * mu_ij * mu_ij) / rho_bar;
-      a -= (j.m * Pi) * gw;
+      const double mu_ij = M.h * vx * inv_r2;
+      const double Pi = (-M.numerics.alpha * M.eos.c_s * mu_ij + M.numerics.beta * mu_ij * mu_ij) * 2.0 / (i.rho + j.rho);
+      along -= j.m * Pi;
     }
   }
-  return a;
+  return a + along * gw;
 }
 
 // The diffusion term of a pass: none, Molteni & Colagrossi 2009 or Antuono et al. 2010.
@@ -165,8 +170,9 @@ void reciprocals(const State& S, Scratch& X) {
 // Renormalised density gradient (Antuono et al. 2010): <grad rho>_i = (M_i^T)^-1 sum_j V_j (rho_j - rho_i) grad_i W,
 // M_i = sum_j V_j (x_j - x_i) (x) grad_i W (= I on a full support). Where M_i is near singular
 // (an isolated particle) the plain sum is used.
-void density_gradient(const Models& /*M*/, State& S, const Neighbours& N) {
+void density_gradient(const Models& /*M*/, State& S, const Neighbours& N, const Scratch& X) {
   auto& F = S.fluid;
+  const double* inv_rho = X.fluid_recip.inv_rho.data();
   const auto& Wl = S.walls;
   const auto& B = S.body_particles;
   const std::int64_t n = static_cast<std::int64_t>(F.size());
@@ -179,9 +185,9 @@ void density_gradient(const Models& /*M*/, State& S, const Neighbours& N) {
       L -= (V * xij) * gw.transpose();
       g += (V * (rho_j - rho_i)) * gw;
     };
-    N.ff.for_each(i, [&](std::uint32_t j, const Vec& xij, double, const Vec& gw) { add(F.m[j] / F.rho[j], F.rho[j], xij, gw); });
-    N.fw.for_each(i, [&](std::uint32_t j, const Vec& xij, double, const Vec& gw) { add(Wl.volume[j], Wl.rho[j], xij, gw); });
-    N.fb.for_each(i, [&](std::uint32_t j, const Vec& xij, double, const Vec& gw) { add(B.volume[j], B.rho[j], xij, gw); });
+    N.ff.for_each(i, [&](std::uint32_t j, const Vec& xij, double, const Vec& gw) __attribute__((always_inline)) { add(F.m[j] * inv_rho[j], F.rho[j], xij, gw); });
+    N.fw.for_each(i, [&](std::uint32_t j, const Vec& xij, double, const Vec& gw) __attribute__((always_inline)) { add(Wl.volume[j], Wl.rho[j], xij, gw); });
+    N.fb.for_each(i, [&](std::uint32_t j, const Vec& xij, double, const Vec& gw) __attribute__((always_inline)) { add(B.volume[j], B.rho[j], xij, gw); });
     const double det = L.determinant();
     F.grad_rho[i] = std::abs(det) > 0.1 ? Vec(L.transpose().inverse() * g) : g;
   }
@@ -256,8 +262,9 @@ void extrapolate_ghosts(const Models& M, const FluidParticles& F, const PairList
 // where the support is not full (a free surface); where L_i is near singular (an isolated
 // particle) the plain sum is used. The stress keeps the paper's plain sum.
 template <bool Renormalised>
-void fluid_stress_with(const Models& M, State& S, const Neighbours& N, std::vector<Mat>& grad_v) {
+void fluid_stress_with(const Models& M, State& S, const Neighbours& N, const Scratch& X, std::vector<Mat>& grad_v) {
   auto& F = S.fluid;
+  const double* inv_rho = X.fluid_recip.inv_rho.data();
   const auto& Wl = S.walls;
   const auto& B = S.body_particles;
   const std::int64_t n = static_cast<std::int64_t>(F.size());
@@ -271,9 +278,9 @@ void fluid_stress_with(const Models& M, State& S, const Neighbours& N, std::vect
       G += (V * (vj - vi)) * gw.transpose();
       if constexpr (Renormalised) L -= (V * xij) * gw.transpose();
     };
-    N.ff.for_each(i, [&](std::uint32_t j, const Vec& xij, double, const Vec& gw) { add(F.m[j] / F.rho[j], F.v[j], xij, gw); });
-    N.fw.for_each(i, [&](std::uint32_t j, const Vec& xij, double, const Vec& gw) { add(Wl.volume[j], Wl.v_ghost[j], xij, gw); });
-    N.fb.for_each(i, [&](std::uint32_t j, const Vec& xij, double, const Vec& gw) { add(B.volume[j], B.v_ghost[j], xij, gw); });
+    N.ff.for_each(i, [&](std::uint32_t j, const Vec& xij, double, const Vec& gw) __attribute__((always_inline)) { add(F.m[j] * inv_rho[j], F.v[j], xij, gw); });
+    N.fw.for_each(i, [&](std::uint32_t j, const Vec& xij, double, const Vec& gw) __attribute__((always_inline)) { add(Wl.volume[j], Wl.v_ghost[j], xij, gw); });
+    N.fb.for_each(i, [&](std::uint32_t j, const Vec& xij, double, const Vec& gw) __attribute__((always_inline)) { add(B.volume[j], B.v_ghost[j], xij, gw); });
     if constexpr (Renormalised) {
       const double det = L.determinant();
       grad_v[i] = std::abs(det) > 0.1 ? Mat(G * L.inverse()) : G;
@@ -282,9 +289,9 @@ void fluid_stress_with(const Models& M, State& S, const Neighbours& N, std::vect
   }
 }
 
-void fluid_stress(const Models& M, State& S, const Neighbours& N, std::vector<Mat>& grad_v) {
-  if (M.numerics.particle_scale_stabilisation > 0.0) return fluid_stress_with<true>(M, S, N, grad_v);
-  fluid_stress_with<false>(M, S, N, grad_v);
+void fluid_stress(const Models& M, State& S, const Neighbours& N, Scratch& X) {
+  if (M.numerics.particle_scale_stabilisation > 0.0) return fluid_stress_with<true>(M, S, N, X, X.grad_v);
+  fluid_stress_with<false>(M, S, N, X, X.grad_v);
 }
 
 // Solid stress: the Shepard average of the fluid stress around the solid particle.
@@ -313,13 +320,13 @@ void fluid_rates_with(const Models& M, State& S, const Neighbours& N, const Scra
   for (std::int64_t i = 0; i < n; ++i) {
     const Side si{F.m[i], F.rho[i], RF.inv_rho[i], RF.p_rho[i], F.tau[i], grad_v(i), F.v[i], F.v[i]};
     Vec a = M.gravity;
-    N.ff.for_each(i, [&](std::uint32_t j, const Vec& xij, double, const Vec& gw) {
+    N.ff.for_each(i, [&](std::uint32_t j, const Vec& xij, double, const Vec& gw) __attribute__((always_inline)) {
       if (j == static_cast<std::uint32_t>(i)) return;
       const Side sj{F.m[j], F.rho[j], RF.inv_rho[j], RF.p_rho[j], F.tau[j], grad_v(j), F.v[j], F.v[j]};
       a += pair_acceleration<PM>(M, si, sj, xij, gw);
     });
     auto ghost = [&](const SolidParticles& s, const Reciprocals& R) {
-      return [&](std::uint32_t j, const Vec& xij, double, const Vec& gw) {
+      return [&](std::uint32_t j, const Vec& xij, double, const Vec& gw) __attribute__((always_inline)) {
         const Side sj{s.rho[j] * s.volume[j], s.rho[j], R.inv_rho[j], R.p_rho[j], s.tau[j], zero_mat, s.v[j], s.v_ghost[j], s.omega[j]};
         a += pair_acceleration<PM, true>(M, si, sj, xij, gw);
       };
@@ -345,13 +352,13 @@ void continuity_density_with(const Models& M, State& S, const Neighbours& N, Scr
   for (std::int64_t i = 0; i < n; ++i) {
     const Side si{F.m[i], F.rho[i], RF.inv_rho[i], 0.0, F.tau[i], zero_mat, F.v[i], F.v[i]};
     double d = 0.0;
-    N.ff.for_each(i, [&](std::uint32_t j, const Vec& xij, double, const Vec& gw) {
+    N.ff.for_each(i, [&](std::uint32_t j, const Vec& xij, double, const Vec& gw) __attribute__((always_inline)) {
       if (j == static_cast<std::uint32_t>(i)) return;
       const Side sj{F.m[j], F.rho[j], RF.inv_rho[j], 0.0, F.tau[j], zero_mat, F.v[j], F.v[j]};
       d += pair_density_rate<D>(M, si, sj, xij, gw, F.grad_rho[i], F.grad_rho[j]);
     });
     auto ghost = [&](const SolidParticles& s, const Reciprocals& R) {
-      return [&](std::uint32_t j, const Vec& xij, double, const Vec& gw) {
+      return [&](std::uint32_t j, const Vec& xij, double, const Vec& gw) __attribute__((always_inline)) {
         const Side sj{s.rho[j] * s.volume[j], s.rho[j], R.inv_rho[j], 0.0, s.tau[j], zero_mat, s.v[j], s.v_ghost[j]};
         d += pair_density_rate<D>(M, si, sj, xij, gw, F.grad_rho[i], F.grad_rho[i]);
       };
@@ -367,9 +374,8 @@ void continuity_density_with(const Models& M, State& S, const Neighbours& N, Scr
 // Continuity with diffusion: D_i at the new positions with the half-step velocities, then
 // rho^{n+1} = rho^n + dt D_i. Density is drifted like position (leapfrog), which keeps the
 // acoustic system stable up to the usual CFL bound.
+// Reads the reciprocals of the old densities (fluid) and of the solids' last ghost state.
 void continuity_density(const Models& M, State& S, const Neighbours& N, Scratch& X, double dt) {
-  // 1/rho of the fluid at the old densities and of the solids at their last ghost state
-  reciprocals(S, X);
   if (M.numerics.density_diffusion <= 0.0) return continuity_density_with<Diffusion::none>(M, S, N, X, dt);
   if (M.numerics.diffusion == DensityDiffusion::antuono2010)
     return continuity_density_with<Diffusion::antuono2010>(M, S, N, X, dt);
@@ -389,7 +395,7 @@ void body_particle_forces_with(const Models& M, State& S, const Neighbours& N, S
     const Side sk{B.rho[k] * B.volume[k], B.rho[k], RB.inv_rho[k], RB.p_rho[k], B.tau[k], zero_mat, B.v[k], B.v_ghost[k], B.omega[k]};
     Vec f = Vec::Zero();
     double moment = 0.0;
-    N.bf.for_each(k, [&](std::uint32_t j, const Vec& xkj, double, const Vec& gkj) {
+    N.bf.for_each(k, [&](std::uint32_t j, const Vec& xkj, double, const Vec& gkj) __attribute__((always_inline)) {
       const Side sj{F.m[j], F.rho[j], RF.inv_rho[j], RF.p_rho[j], F.tau[j], zero_mat, F.v[j], F.v[j]};
       const Vec fkj = -F.m[j] * pair_acceleration<PM, true>(M, sj, sk, Vec(-xkj), Vec(-gkj));
       f += fkj;
@@ -453,20 +459,23 @@ void evaluate_passes(const Models& M, State& S, Neighbours& N, Scratch& X, doubl
   if (M.numerics.density == DensityModel::summation) {
     density_summation(M, S, N);
   } else {
+    // 1/rho of the fluid at the old densities and of the solids at their last ghost state
+    reciprocals(S, X);
     if (M.numerics.diffusion == DensityDiffusion::antuono2010 && M.numerics.density_diffusion > 0.0)
-      density_gradient(M, S, N);
+      density_gradient(M, S, N, X);
     continuity_density(M, S, N, X, dt);
   }
   equation_of_state(M, S.fluid);
   clock.lap(X.times.density);
   extrapolate_ghosts(M, S.fluid, N.wf, S.walls, X.shepard_walls);
   extrapolate_ghosts(M, S.fluid, N.bf, S.body_particles, X.shepard_bodies);
+  // 1/rho and p/rho of the new densities and ghost states, for the stress and the rates
+  reciprocals(S, X);
   if (M.numerics.viscosity == ViscosityModel::full_stress) {
-    fluid_stress(M, S, N, X.grad_v);
+    fluid_stress(M, S, N, X);
     extrapolate_stress(S.fluid, N.wf, S.walls, X.shepard_walls);
     extrapolate_stress(S.fluid, N.bf, S.body_particles, X.shepard_bodies);
   }
-  reciprocals(S, X);
   fluid_rates(M, S, N, X);
   body_particle_forces(M, S, N, X);
   contact_forces(M, S, N, X.contact);
