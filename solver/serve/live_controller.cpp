@@ -102,7 +102,12 @@ constexpr std::size_t max_history = 4000;
 LiveController::LiveController(LiveOptions options) : options_(std::move(options)) {
   base_ = load_case(options_.case_path, options_.overrides);
   current_ = base_;
-  if (options_.threads > 0) omp_set_num_threads(options_.threads);
+  // The start state is built on this (the main) thread with one OpenMP thread, so that only the
+  // solver thread (loop()) holds a team of OpenMP workers. libgomp counts every thread it
+  // manages, and once they outnumber the cores it stops spinning at its barriers and sleeps in
+  // the kernel at each one: with a second team here, the falling rectangle on 2 threads took
+  // 0.84 ms per step under `serve` against 0.47 in `bench` (verification/browser/realtime.js).
+  omp_set_num_threads(1);
   sim_ = std::make_unique<Simulation>(current_);
   running_ = !options_.start_paused;
   realtime_ = options_.realtime;
