@@ -7,6 +7,7 @@ add_library(particula_verify STATIC
   verify/measures_dam_break.cpp
   verify/measures_couette.cpp
   verify/measures_bodies.cpp
+  verify/oscillation_fit.cpp
   verify/measures_rotation.cpp
   verify/catalogue.cpp
   verify/verifier.cpp

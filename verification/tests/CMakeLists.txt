@@ -11,6 +11,7 @@ set(PARTICULA_UNIT_TESTS
   test_blow_up
   test_initial_state
   test_compare_findings
+  test_oscillation_fit
 )
 foreach(t ${PARTICULA_UNIT_TESTS})
   add_executable(${t} ${t}.cpp)
@@ -27,6 +28,10 @@ endif()
 # The comparison's written conclusion (verification/report).
 if(TARGET test_compare_findings)
   target_link_libraries(test_compare_findings PRIVATE particula_report)
+endif()
+# The centre of a decaying oscillation (verification/verify).
+if(TARGET test_oscillation_fit)
+  target_link_libraries(test_oscillation_fit PRIVATE particula_verify)
 endif()
 # Crash-safe output (label `reliability`, run by scripts/test's second ctest line): SIGKILL at
 # random moments, SIGTERM/SIGINT, a full disk; needs h5dump/h5diff (hdf5-tools).

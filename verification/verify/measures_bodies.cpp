@@ -7,6 +7,7 @@
 #include "analytic/archimedes.hpp"
 #include "analytic/free_fall.hpp"
 #include "verify/measures.hpp"
+#include "verify/oscillation_fit.hpp"
 
 namespace particula::verify {
 
@@ -38,31 +39,44 @@ double lowest_body_particle(const Snapshot& s, std::int32_t body) {
 }
 }  // namespace
 
-// |draft - (rho_b/rho_w) H_b| / dx, mean over the window; draft = free surface (measured in
-// x_range, away from the body) - the body's bottom (its lowest particle - dx/2). Args: body,
-// window, x_range.
+// |draft - (rho_b/rho_w) H_b| / dx; draft = free surface (measured in x_range, away from the body)
+// - the body's bottom (its lowest particle - dx/2), over the window's snapshots. Args: body,
+// window, x_range, statistic: "mean" (of the draft over the window, the default) or
+// "fitted_centre" (the centre of a decaying oscillation fitted to it, oscillation_fit.hpp: the
+// equilibrium of a body still heaving at the end of the run, which a window holding a
+// non-integer number of heave periods does not average out).
 double body_draft_error(MeasureInput& in) {
   const std::string name = in.args.text("body", "box");
   const BodySpec& b = body_spec(in, name);
   const auto id = static_cast<std::int32_t>(body_index(in, name));
   const Window w = read_window(in.args);
   const Vec xr = in.args.vec("x_range");
+  const std::string stat = in.args.choice("statistic", "mean", {"mean", "fitted_centre"});
   const RunOutput& run = in.run();
   const analytic::FloatingBox box{body_width(b), body_height(b), b.density / run.config().fluid.rho0};
   const double exact = analytic::draft(box);
-  double sum = 0.0;
-  int n = 0;
+  std::vector<double> t, d;
   std::vector<std::vector<double>> rows;
   for (std::size_t k = 0; k < run.snapshot_count(); ++k) {
     const Snapshot& s = run.snapshot(k);
     const double surface = free_surface_height(s, run.dx(), xr.x(), xr.y());
     const double draft = surface - (lowest_body_particle(s, id) - 0.5 * run.dx());
     rows.push_back({run.snapshot_time(k), draft, exact});
-    if (w.contains(run.snapshot_time(k))) { sum += draft; ++n; }
+    if (w.contains(run.snapshot_time(k))) {
+      t.push_back(run.snapshot_time(k));
+      d.push_back(draft);
+    }
   }
-  if (n == 0) in.args.fail("window", "no snapshot in the window");
+  if (t.empty()) in.args.fail("window", "no snapshot in the window");
   in.emit({"time", "draft", "archimedes"}, rows);
-  return std::abs(sum / n - exact) / run.dx();
+  double value = 0.0;
+  if (stat == "fitted_centre") {
+    value = fit_damped_oscillation(t, d).centre;
+  } else {
+    for (double x : d) value += x;
+    value /= static_cast<double>(d.size());
+  }
+  return std::abs(value - exact) / run.dx();
 }
 
 // The largest |theta - theta_0| in the window [rad].
