@@ -398,7 +398,10 @@ void draft_heave_figures(Ctx& x) {
       add_run_curves(f, x.c, {k}, "time", "draft", fam, body + ": ");
       if (auto file = measured_file(x.c.finest(), {k}))
         f.curves.push_back({*file, "time", "archimedes", body + ": Archimedes", "dash", kFamilies[fam % kFamilies.size()][2]});
-      f.band(k.args->pair("window"), "averaging window");
+      // the draft checks average over the window, or fit a decaying oscillation in it
+      f.band(k.args->pair("window"), k.args->text("statistic", "mean") == "fitted_centre"
+                                         ? "fitting window"
+                                         : "averaging window");
       ++fam;
     }
     f.key = "outside right top";
