@@ -49,7 +49,7 @@ BOOST_AUTO_TEST_CASE(a_signal_at_rest_gives_its_value) {
   BOOST_TEST(fit.amplitude < 1e-12);
 }
 
-BOOST_AUTO_TEST_CASE(noise_moves_the_centre_by_about_the_noise_over_sqrt_n) {
+BOOST_AUTO_TEST_CASE(noise_keeps_the_centre_within_the_size_of_the_noise) {
   // a deterministic +-1 mm zig-zag on top of the oscillation (16 samples): the centre stays
   // within the noise's size
   Signal s = sample(0.05, 0.01, 2.0 * M_PI / 0.75, 0.5, -0.4);
