@@ -52,6 +52,7 @@ function cpuByName(names) {
 
 // The server's status through a WebSocket of this process: {time, step}.
 async function statusProbe(url) {
+  if (typeof WebSocket === 'undefined') throw new Error('realtime.js --browser 0 needs a WebSocket client: node --experimental-websocket on Node 20');
   const ws = new WebSocket(url.replace(/^http/, 'ws') + 'ws');
   ws.binaryType = 'arraybuffer';
   let wanted = null;
