@@ -12,6 +12,7 @@ set(PARTICULA_UNIT_TESTS
   test_initial_state
   test_compare_findings
   test_oscillation_fit
+  test_catalogue_checks
 )
 foreach(t ${PARTICULA_UNIT_TESTS})
   add_executable(${t} ${t}.cpp)
@@ -32,6 +33,10 @@ endif()
 # The centre of a decaying oscillation (verification/verify).
 if(TARGET test_oscillation_fit)
   target_link_libraries(test_oscillation_fit PRIVATE particula_verify)
+endif()
+# A case file's checks as the verifier reads them (verification/verify/catalogue.cpp).
+if(TARGET test_catalogue_checks)
+  target_link_libraries(test_catalogue_checks PRIVATE particula_verify)
 endif()
 # Crash-safe output (label `reliability`, run by scripts/test's second ctest line): SIGKILL at
 # random moments, SIGTERM/SIGINT, a full disk; needs h5dump/h5diff (hdf5-tools).

@@ -26,6 +26,35 @@ std::vector<std::string> strings(TableReader& t, const TomlValue& table, const s
   t.pass_through(key);
   return out;
 }
+// A check's `at_level` table: for each of the case's levels it names, the measure arguments that
+// replace the check's own there. Each must be one the check already sets, so that the check
+// reads whole without it; the keys that say what the check is and what it must meet stay the
+// same at every level.
+std::map<std::string, TomlValue> per_level_arguments(TableReader& t, const TomlValue& check, const CatalogueCase& c) {
+  const auto& v = check.as_table().at("at_level");
+  if (!v.is_table()) t.fail("at_level", "expected a table of levels, e.g. at_level.full = { window = [6.5, 8.0] }");
+  std::map<std::string, TomlValue> out;
+  for (const auto& [level, args] : v.as_table()) {
+    if (!c.level(level)) {
+      std::string known;
+      for (const auto& l : c.levels) known += (known.empty() ? "" : ", ") + l.name;
+      t.fail("at_level", "'" + level + "' is not a level of this case; its levels: " + known);
+    }
+    if (!args.is_table()) t.fail("at_level", "at_level." + level + " must be a table of the measure's arguments");
+    for (const auto& [key, value] : args.as_table()) {
+      for (const char* fixed : {"name", "measure", "metric", "compare", "tolerance", "reason", "reference", "levels", "at_level"})
+        if (key == fixed)
+          t.fail("at_level", "at_level." + level + "." + key + ": a level may change a measure's arguments, not the check's '" +
+                                 key + "'");
+      if (!check.as_table().count(key))
+        t.fail("at_level", "at_level." + level + "." + key + " replaces the check's own '" + key +
+                               "', which the check does not set");
+    }
+    out.emplace(level, args);
+  }
+  t.pass_through("at_level");
+  return out;
+}
 }  // namespace
 
 CatalogueCase read_catalogue_case(const std::filesystem::path& file) {
@@ -84,6 +113,7 @@ CatalogueCase read_catalogue_case(const std::filesystem::path& file) {
       s.reference = t.text("reference", "");
       s.levels = strings(t, verify.at("check").as_array()[c.checks.size()], "levels");
       s.table = verify.at("check").as_array()[c.checks.size()];
+      if (t.has("at_level")) s.at_level = per_level_arguments(t, s.table, c);
       c.checks.push_back(s);
     }
     vt.finish();

@@ -2,6 +2,7 @@
 // The verification catalogue: cases with levels of resolution and checks, all declared in the
 // case files (verification/cases/*.toml, sections [levels.*] and [[verify.check]]).
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,10 @@ struct CheckSpec {
   double tolerance = 0.0;
   std::vector<std::string> levels;     // empty: every level
   TomlValue table;                     // the whole check table: the measure reads its arguments
+  // Per level, measure arguments that replace the check's own at that level (`at_level.full =
+  // { window = [...] }`): a full level that runs longer measures later. Never the tolerance,
+  // the reason or what the check is.
+  std::map<std::string, TomlValue> at_level;
   std::string where;                   // file:line of the check
 };
 

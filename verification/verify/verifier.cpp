@@ -191,8 +191,11 @@ std::vector<CheckResult> verify_case(const CatalogueCase& c, const VerifyOptions
       const MeasureInfo& info = measure_registry().at(spec.measure);
       auto evaluate = [&](std::size_t index) {
         TomlValue scratch(TomlValue::table_type{});
-        TableReader args(spec.table, "verify.check[" + spec.name + "]", scratch);
-        for (const char* k : {"name", "measure", "metric", "compare", "tolerance", "reason", "reference", "levels"})
+        TomlValue table = spec.table;  // the check's arguments, with this level's replacements
+        if (const auto it = spec.at_level.find(o.level); it != spec.at_level.end())
+          for (const auto& [key, value] : it->second.as_table()) table.as_table()[key] = value;
+        TableReader args(table, "verify.check[" + spec.name + "]", scratch);
+        for (const char* k : {"name", "measure", "metric", "compare", "tolerance", "reason", "reference", "levels", "at_level"})
           args.pass_through(k);
         MeasureInput in{runs, index, args, o.reference_dir, file_safe(spec.name)};
         const double v = info.fn(in);

@@ -1,0 +1,94 @@
+// A case file's checks as `particula verify` reads them: a check's `at_level` replaces some of
+// its measure arguments at one level, and a bad one is refused with the file, line and key.
+#define BOOST_TEST_MODULE catalogue_checks
+#include <boost/test/unit_test.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "case/case_parser.hpp"
+#include "test_support.hpp"
+#include "verify/catalogue.hpp"
+
+using namespace particula;
+
+namespace {
+// The small scene with two levels and one check; `check_extra` goes into the check's table.
+std::string case_text(const std::string& check_extra) {
+  return test::small_scene() + R"(
+[levels.quick]
+dx = [0.05, 0.04, 0.03]
+[levels.full]
+dx = [0.02, 0.01, 0.005]
+[[verify.check]]
+name = "fluid inside the tank"
+measure = "fluid_outside"
+window = [1.0, 2.0]
+tolerance = 0
+reason = "a test"
+)" + check_extra + "\n";
+}
+
+std::filesystem::path write_case(const std::string& text) {
+  const auto dir = std::filesystem::temp_directory_path() / "particula_test_catalogue_checks";
+  std::filesystem::create_directories(dir);
+  const auto file = dir / "checks.toml";
+  std::ofstream(file) << text;
+  return file;
+}
+
+verify::CatalogueCase read(const std::string& check_extra) { return verify::read_catalogue_case(write_case(case_text(check_extra))); }
+
+std::string error_of(const std::string& check_extra) {
+  try {
+    read(check_extra);
+  } catch (const CaseError& e) {
+    return e.what();
+  }
+  return "";
+}
+bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+double window_end(const TomlValue& t) { return toml::get<std::vector<double>>(t.as_table().at("window")).at(1); }
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(a_check_without_at_level_has_no_replacements) {
+  const auto c = read("");
+  BOOST_REQUIRE(c.checks.size() == 1u);
+  BOOST_TEST(c.checks[0].at_level.empty());
+}
+
+BOOST_AUTO_TEST_CASE(at_level_replaces_the_window_at_that_level_only) {
+  const auto c = read("at_level.full = { window = [7.0, 8.0] }");
+  BOOST_REQUIRE(c.checks.size() == 1u);
+  const auto& s = c.checks[0];
+  BOOST_TEST(s.at_level.size() == 1u);
+  BOOST_REQUIRE(s.at_level.count("full") == 1u);
+  BOOST_TEST(window_end(s.at_level.at("full")) == 8.0);
+  BOOST_TEST(window_end(s.table) == 2.0);  // the check's own window, for every other level
+  BOOST_TEST(s.levels.empty());            // it still runs at every level
+}
+
+BOOST_AUTO_TEST_CASE(at_level_names_a_level_of_the_case) {
+  const std::string e = error_of("at_level.fast = { window = [7.0, 8.0] }");
+  BOOST_TEST(contains(e, "checks.toml:"), e);
+  BOOST_TEST(contains(e, "at_level"), e);
+  BOOST_TEST(contains(e, "'fast' is not a level of this case; its levels: full, quick"), e);
+}
+
+BOOST_AUTO_TEST_CASE(at_level_cannot_change_the_tolerance_or_the_reason) {
+  std::string e = error_of("at_level.full = { tolerance = 1.0 }");
+  BOOST_TEST(contains(e, "at_level.full.tolerance: a level may change a measure's arguments, not the check's 'tolerance'"), e);
+  e = error_of("at_level.quick = { reason = \"looser\" }");
+  BOOST_TEST(contains(e, "not the check's 'reason'"), e);
+}
+
+BOOST_AUTO_TEST_CASE(at_level_replaces_only_what_the_check_sets) {
+  const std::string e = error_of("at_level.full = { windw = [7.0, 8.0] }");
+  BOOST_TEST(contains(e, "at_level.full.windw replaces the check's own 'windw', which the check does not set"), e);
+}
+
+BOOST_AUTO_TEST_CASE(at_level_is_a_table_of_tables) {
+  BOOST_TEST(contains(error_of("at_level = 3"), "expected a table of levels"));
+  BOOST_TEST(contains(error_of("at_level.full = 3"), "at_level.full must be a table of the measure's arguments"));
+}
