@@ -42,7 +42,7 @@ std::map<std::string, TomlValue> per_level_arguments(TableReader& t, const TomlV
     }
     if (!args.is_table()) t.fail("at_level", "at_level." + level + " must be a table of the measure's arguments");
     for (const auto& [key, value] : args.as_table()) {
-      for (const char* fixed : {"name", "measure", "metric", "compare", "tolerance", "reason", "reference", "levels", "at_level"})
+      for (const char* fixed : check_keys)
         if (key == fixed)
           t.fail("at_level", "at_level." + level + "." + key + ": a level may change a measure's arguments, not the check's '" +
                                  key + "'");

@@ -1,6 +1,7 @@
 #pragma once
 // The verification catalogue: cases with levels of resolution and checks, all declared in the
 // case files (verification/cases/*.toml, sections [levels.*] and [[verify.check]]).
+#include <array>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -15,6 +16,11 @@ struct Level {
   std::vector<double> dx;              // resolutions, any order (run coarsest first)
   std::vector<std::string> overrides;  // extra --set for this level
 };
+
+// The keys of a [[verify.check]] that say what the check is and what it must meet; the rest of
+// its table are the measure's arguments.
+inline constexpr std::array<const char*, 9> check_keys{"name",      "measure", "metric", "compare", "tolerance",
+                                                       "reason",    "reference", "levels", "at_level"};
 
 struct CheckSpec {
   std::string name, measure, metric, compare, reason, reference;

@@ -195,8 +195,7 @@ std::vector<CheckResult> verify_case(const CatalogueCase& c, const VerifyOptions
         if (const auto it = spec.at_level.find(o.level); it != spec.at_level.end())
           for (const auto& [key, value] : it->second.as_table()) table.as_table()[key] = value;
         TableReader args(table, "verify.check[" + spec.name + "]", scratch);
-        for (const char* k : {"name", "measure", "metric", "compare", "tolerance", "reason", "reference", "levels", "at_level"})
-          args.pass_through(k);
+        for (const char* k : check_keys) args.pass_through(k);
         MeasureInput in{runs, index, args, o.reference_dir, file_safe(spec.name)};
         const double v = info.fn(in);
         args.finish();
