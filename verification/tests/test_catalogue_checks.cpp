@@ -7,6 +7,8 @@
 #include <fstream>
 #include <string>
 
+#include <unistd.h>
+
 #include "case/case_parser.hpp"
 #include "test_support.hpp"
 #include "verify/catalogue.hpp"
@@ -31,7 +33,9 @@ reason = "a test"
 }
 
 std::filesystem::path write_case(const std::string& text) {
-  const auto dir = std::filesystem::temp_directory_path() / "particula_test_catalogue_checks";
+  // one folder per process: a sanitizer build's run of this test may overlap the release build's
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("particula_test_catalogue_checks_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const auto file = dir / "checks.toml";
   std::ofstream(file) << text;
@@ -67,6 +71,10 @@ BOOST_AUTO_TEST_CASE(at_level_replaces_the_window_at_that_level_only) {
   BOOST_TEST(window_end(s.at_level.at("full")) == 8.0);
   BOOST_TEST(window_end(s.table) == 2.0);  // the check's own window, for every other level
   BOOST_TEST(s.levels.empty());            // it still runs at every level
+  // what the measure reads at each level
+  BOOST_TEST(window_end(s.arguments_at("full")) == 8.0);
+  BOOST_TEST(window_end(s.arguments_at("quick")) == 2.0);
+  BOOST_TEST(s.arguments_at("full").as_table().at("tolerance").as_integer() == 0);  // the rest as it was
 }
 
 BOOST_AUTO_TEST_CASE(at_level_names_a_level_of_the_case) {

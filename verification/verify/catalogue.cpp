@@ -7,6 +7,13 @@
 
 namespace particula::verify {
 
+TomlValue CheckSpec::arguments_at(const std::string& level) const {
+  TomlValue t = table;
+  if (const auto it = at_level.find(level); it != at_level.end())
+    for (const auto& [key, value] : it->second.as_table()) t.as_table()[key] = value;
+  return t;
+}
+
 const Level* CatalogueCase::level(const std::string& n) const {
   for (const auto& l : levels)
     if (l.name == n) return &l;

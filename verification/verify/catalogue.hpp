@@ -32,6 +32,8 @@ struct CheckSpec {
   // the reason or what the check is.
   std::map<std::string, TomlValue> at_level;
   std::string where;                   // file:line of the check
+  // The check's table as its measure reads it at `level`: `table` with that level's replacements.
+  TomlValue arguments_at(const std::string& level) const;
 };
 
 struct CatalogueCase {

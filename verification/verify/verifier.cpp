@@ -189,11 +189,9 @@ std::vector<CheckResult> verify_case(const CatalogueCase& c, const VerifyOptions
     r.tolerance = spec.tolerance;
     try {
       const MeasureInfo& info = measure_registry().at(spec.measure);
+      const TomlValue table = spec.arguments_at(o.level);
       auto evaluate = [&](std::size_t index) {
         TomlValue scratch(TomlValue::table_type{});
-        TomlValue table = spec.table;  // the check's arguments, with this level's replacements
-        if (const auto it = spec.at_level.find(o.level); it != spec.at_level.end())
-          for (const auto& [key, value] : it->second.as_table()) table.as_table()[key] = value;
         TableReader args(table, "verify.check[" + spec.name + "]", scratch);
         for (const char* k : check_keys) args.pass_through(k);
         MeasureInput in{runs, index, args, o.reference_dir, file_safe(spec.name)};
