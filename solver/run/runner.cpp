@@ -19,6 +19,7 @@
 #include "io/checkpoint.hpp"
 #include "io/series.hpp"
 #include "io/snapshot.hpp"
+#include "run/mach_watch.hpp"
 #include "run/start.hpp"
 #include "run/thread_tuner.hpp"
 #include "sim/stability.hpp"
@@ -156,6 +157,15 @@ RunSummary run_case(const RunOptions& o) {
   } else {
     series.record(sim);
   }
+  MachWatch mach{c.fluid.c_s};
+  auto watch_mach = [&]() {
+    const std::string warning = mach.observe(sim.state());
+    if (!warning.empty()) {
+      if (o.progress) std::fprintf(stderr, "\n");
+      std::fprintf(stderr, "  %s\n", warning.c_str());
+    }
+  };
+  watch_mach();
 
   auto checkpoint = [&]() {
     meta.next_sample = k_next;
@@ -197,6 +207,7 @@ RunSummary run_case(const RunOptions& o) {
       tuner.after_step(std::chrono::duration<double>(std::chrono::steady_clock::now() - step_start).count());
       if (sim.state().time >= t_sample - eps) {
         series.record(sim);
+        watch_mach();
         const bool is_output = k_next % n_sub == 0;
         ++k_next;
         if (is_output) output();
@@ -239,6 +250,7 @@ RunSummary run_case(const RunOptions& o) {
   m["steps"] = summary.steps;
   m["particles"] = summary.fluid + summary.walls + summary.body_particles;
   m["wall_seconds"] = summary.wall_seconds;
+  m["largest_mach"] = mach.largest;  // at the series' times (a restarted run: since the restart)
   write_manifest(o.out, m, started);
   return summary;
 }

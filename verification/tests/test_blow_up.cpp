@@ -16,6 +16,7 @@
 #include "case/case_parser.hpp"
 #include "run/start.hpp"
 #include "io/h5.hpp"
+#include "run/mach_watch.hpp"
 #include "run/runner.hpp"
 #include "sim/simulation.hpp"
 #include "sim/stability.hpp"
@@ -283,4 +284,27 @@ BOOST_AUTO_TEST_CASE(unstable_run_case_leaves_failed_snapshot_beside_earlier_one
   BOOST_TEST_MESSAGE("earlier snapshots: " << earlier << ", stopped at t = " << s.time);
   BOOST_TEST(earlier == 3);
   fs::remove_all(dir);
+}
+
+// The Mach watch (run/mach_watch.hpp): it keeps the largest M and warns once, naming the step,
+// the time and the fastest particle, only when M passes 0.3.
+BOOST_AUTO_TEST_CASE(mach_above_the_weakly_compressible_bound_warns_once) {
+  Simulation sim = small();
+  State& s = sim.mutable_state();
+  MachWatch watch{sim.models().eos.c_s};
+  for (auto& v : s.fluid.v) v = Vec::Zero();
+  s.fluid.v[3] = Vec(0.0, -0.25 * watch.c_s);
+  BOOST_TEST(watch.observe(s).empty());
+  BOOST_TEST(watch.largest == 0.25, boost::test_tools::tolerance(1e-12));
+  s.fluid.v[5] = Vec(0.3 * watch.c_s, 0.1 * watch.c_s);
+  s.step = 17;
+  const std::string w = watch.observe(s);
+  BOOST_TEST_MESSAGE(w);
+  BOOST_TEST(w.find("Mach number 0.3162") != std::string::npos);
+  BOOST_TEST(w.find("step 17") != std::string::npos);
+  BOOST_TEST(w.find("fluid particle " + std::to_string(s.fluid.id[5])) != std::string::npos);
+  BOOST_TEST(w.find("fluid.sound_speed") != std::string::npos);
+  s.fluid.v[5] = Vec(0.5 * watch.c_s, 0.0);
+  BOOST_TEST(watch.observe(s).empty());  // once
+  BOOST_TEST(watch.largest == 0.5, boost::test_tools::tolerance(1e-12));
 }
