@@ -22,7 +22,7 @@ const std::map<std::string, MeasureInfo>& measure_registry() {
       {"couette_torque_error", {couette_torque_error, false, "inner-cylinder torque against -4 pi mu B, relative"}},
       {"angular_momentum_change", {angular_momentum_change, false, "largest |1 - L/L0| of the fluid's angular momentum"}},
       {"kinetic_energy_change", {kinetic_energy_change, false, "largest |1 - KE/KE0| of the fluid's kinetic energy"}},
-      {"body_draft_error", {body_draft_error, false, "|draft - Archimedes| / dx (or / H_b)"}},
+      {"body_draft_error", {body_draft_error, false, "|draft - Archimedes| / dx"}},
       {"body_angle_max", {body_angle_max, false, "largest |theta - theta0| [rad]"}},
       {"heave_decay", {heave_decay, false, "spread of y late / early"}},
       {"fluid_inside_body", {fluid_inside_body, false, "most fluid particles inside the body"}},

@@ -41,8 +41,7 @@ double lowest_body_particle(const Snapshot& s, std::int32_t body) {
 
 // |draft - (rho_b/rho_w) H_b| / dx; draft = free surface (measured in x_range, away from the body)
 // - the body's bottom (its lowest particle - dx/2), over the window's snapshots. Args: body,
-// window, x_range, scale: "dx" (the default) or "height" (the error over the body's height H_b, a
-// length that does not shrink with dx, for the error's order in metres), statistic: "mean" (of the draft over the window, the default) or
+// window, x_range, statistic: "mean" (of the draft over the window, the default) or
 // "fitted_centre" (the centre of a decaying oscillation fitted to it, oscillation_fit.hpp: the
 // equilibrium of a body still heaving at the end of the run, which a window holding a
 // non-integer number of heave periods does not average out).
@@ -53,7 +52,6 @@ double body_draft_error(MeasureInput& in) {
   const Window w = read_window(in.args);
   const Vec xr = in.args.vec("x_range");
   const std::string stat = in.args.choice("statistic", "mean", {"mean", "fitted_centre"});
-  const bool per_height = in.args.choice("scale", "dx", {"dx", "height"}) == "height";
   const RunOutput& run = in.run();
   const analytic::FloatingBox box{body_width(b), body_height(b), b.density / run.config().fluid.rho0};
   const double exact = analytic::draft(box);
@@ -78,7 +76,7 @@ double body_draft_error(MeasureInput& in) {
     for (double x : d) value += x;
     value /= static_cast<double>(d.size());
   }
-  return std::abs(value - exact) / (per_height ? body_height(b) : run.dx());
+  return std::abs(value - exact) / run.dx();
 }
 
 // The largest |theta - theta_0| in the window [rad].
