@@ -65,6 +65,7 @@ std::string checksum_of(const State& s, const CheckpointMeta& meta) {
   for (const auto& o : meta.overrides) c.text(o);
   c.bytes(&meta.next_sample, sizeof meta.next_sample);
   c.bytes(&meta.snapshot_count, sizeof meta.snapshot_count);
+  c.bytes(&meta.largest_mach, sizeof meta.largest_mach);
   c.text(meta.revision);
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(c.h));
@@ -91,6 +92,7 @@ void write_checkpoint(const std::filesystem::path& path, const State& s, const C
     h.attribute("overrides", join(meta.overrides));
     h.attribute("next_sample", meta.next_sample);
     h.attribute("snapshot_count", meta.snapshot_count);
+    h.attribute("largest_mach", meta.largest_mach);
     h.attribute("revision", meta.revision);
     h.attribute("checksum", checksum_of(s, meta));
     write_set(h, "fluid", s.fluid);
@@ -135,6 +137,7 @@ State read_checkpoint(const std::filesystem::path& path, CheckpointMeta& meta) {
   }
   meta.next_sample = h.count_attribute("next_sample");
   meta.snapshot_count = h.count_attribute("snapshot_count");
+  meta.largest_mach = h.number_attribute("largest_mach");
   meta.revision = h.text_attribute("revision");
   const std::string stored = h.text_attribute("checksum");
   read_set(h, "fluid", s.fluid);

@@ -14,6 +14,7 @@ struct CheckpointMeta {
   std::vector<std::string> overrides;
   std::uint64_t next_sample = 1;  // index of the next sampling time (runner)
   std::uint64_t snapshot_count = 0;
+  double largest_mach = 0.0;  // the largest Mach number seen so far (run/mach_watch.hpp)
   std::string revision;  // the binary that wrote it (build_revision())
 };
 

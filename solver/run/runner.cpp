@@ -158,6 +158,7 @@ RunSummary run_case(const RunOptions& o) {
     series.record(sim);
   }
   MachWatch mach{c.fluid.c_s};
+  if (o.restart) mach.resume(meta.largest_mach);
   auto watch_mach = [&]() {
     const std::string warning = mach.observe(sim.state());
     if (!warning.empty()) {
@@ -170,6 +171,7 @@ RunSummary run_case(const RunOptions& o) {
   auto checkpoint = [&]() {
     meta.next_sample = k_next;
     meta.snapshot_count = snap;
+    meta.largest_mach = mach.largest;
     write_checkpoint(o.out / "checkpoint.h5", sim.state(), meta);
   };
   auto output = [&]() {
@@ -250,7 +252,7 @@ RunSummary run_case(const RunOptions& o) {
   m["steps"] = summary.steps;
   m["particles"] = summary.fluid + summary.walls + summary.body_particles;
   m["wall_seconds"] = summary.wall_seconds;
-  m["largest_mach"] = mach.largest;  // at the series' times (a restarted run: since the restart)
+  m["largest_mach"] = mach.largest;  // at the series' times, from t = 0 (a restart carries it in the checkpoint)
   write_manifest(o.out, m, started);
   return summary;
 }

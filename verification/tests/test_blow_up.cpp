@@ -298,13 +298,54 @@ BOOST_AUTO_TEST_CASE(mach_above_the_weakly_compressible_bound_warns_once) {
   BOOST_TEST(watch.largest == 0.25, boost::test_tools::tolerance(1e-12));
   s.fluid.v[5] = Vec(0.3 * watch.c_s, 0.1 * watch.c_s);
   s.step = 17;
+  s.time = 0.125;
   const std::string w = watch.observe(s);
   BOOST_TEST_MESSAGE(w);
   BOOST_TEST(w.find("Mach number 0.3162") != std::string::npos);
-  BOOST_TEST(w.find("step 17") != std::string::npos);
+  BOOST_TEST(w.find("step 17, t = 0.125 s") != std::string::npos);
+  BOOST_TEST(w.find("above 0.3") != std::string::npos);
+  BOOST_TEST(w.find("(5-10 %)") != std::string::npos);
   BOOST_TEST(w.find("fluid particle " + std::to_string(s.fluid.id[5])) != std::string::npos);
   BOOST_TEST(w.find("fluid.sound_speed") != std::string::npos);
   s.fluid.v[5] = Vec(0.5 * watch.c_s, 0.0);
   BOOST_TEST(watch.observe(s).empty());  // once
   BOOST_TEST(watch.largest == 0.5, boost::test_tools::tolerance(1e-12));
+  MachWatch resumed{watch.c_s};  // a restart goes on from the checkpoint's largest value
+  resumed.resume(watch.largest);
+  BOOST_TEST(resumed.observe(s).empty());
+  BOOST_TEST(resumed.largest == 0.5, boost::test_tools::tolerance(1e-12));
+}
+
+// run.json records the largest Mach number, and a restart carries it through the checkpoint.
+BOOST_AUTO_TEST_CASE(the_largest_mach_number_is_in_the_manifest_and_survives_a_restart) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("particula_mach_" + std::to_string(getpid()));
+  std::filesystem::remove_all(dir);
+  const std::string case_file = (dir.string() + ".toml");
+  {
+    std::ofstream f(case_file);
+    f << test::small_scene();
+  }
+  auto largest = [&]() {
+    std::ifstream f(dir / "run.json");
+    const std::string t((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    const auto k = t.find("\"largest_mach\": ");
+    BOOST_REQUIRE(k != std::string::npos);
+    return std::stod(t.substr(k + 16));
+  };
+  RunOptions o;
+  o.case_path = case_file;
+  o.out = dir;
+  o.progress = false;
+  const double end = parse_case(test::small_scene(), "small_scene").output.end_time;
+  o.stop_after = 0.5 * end;
+  BOOST_REQUIRE(run_case(o).ok);
+  const double half = largest();
+  BOOST_TEST(half > 0.0);
+  RunOptions r = o;
+  r.restart = true;
+  r.stop_after = -1.0;
+  BOOST_REQUIRE(run_case(r).ok);
+  BOOST_TEST(largest() >= half);
+  std::filesystem::remove_all(dir);
+  std::filesystem::remove(case_file);
 }
