@@ -19,6 +19,20 @@ struct State {
   std::vector<RigidBody> bodies;
 };
 
+// The fluid particle of largest speed: its index (0 when there is none) and its speed squared.
+struct FastestParticle {
+  std::size_t index = 0;
+  double speed2 = 0.0;
+};
+inline FastestParticle fastest_fluid_particle(const State& s) {
+  FastestParticle f;
+  for (std::size_t i = 0; i < s.fluid.size(); ++i) {
+    const double q = s.fluid.v[i].squaredNorm();
+    if (q > f.speed2) f = {i, q};
+  }
+  return f;
+}
+
 // The box that holds every particle of every set (lo > hi when there is none).
 struct ParticleBounds {
   Vec lo = Vec::Constant(1e300), hi = Vec::Constant(-1e300);

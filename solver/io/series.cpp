@@ -62,10 +62,10 @@ Series::Series(const Simulation& sim) {
 void Series::record(const Simulation& sim) {
   const State& s = sim.state();
   const Energy e = sim.energy();
-  double v2 = 0.0, x_max = -std::numeric_limits<double>::infinity();
-  for (const auto& v : s.fluid.v) v2 = std::max(v2, v.squaredNorm());
+  double x_max = -std::numeric_limits<double>::infinity();
   for (const auto& x : s.fluid.x) x_max = std::max(x_max, x.x());
-  std::vector<double> row{s.time, static_cast<double>(s.step), s.dt, e.kinetic, e.potential, std::sqrt(v2), x_max};
+  const double v_max = std::sqrt(fastest_fluid_particle(s).speed2);
+  std::vector<double> row{s.time, static_cast<double>(s.step), s.dt, e.kinetic, e.potential, v_max, x_max};
   for (const auto& b : s.bodies) {
     const Vec f = b.fluid_force + b.contact_force;
     for (double v : {b.X.x(), b.X.y(), b.theta, b.V.x(), b.V.y(), b.omega, f.x(), f.y(), b.contact_force.x(),

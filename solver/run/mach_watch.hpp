@@ -33,21 +33,13 @@ struct MachWatch {
   // Looks at the fluid's speeds; returns the warning to print the first time M passes the bound,
   // else an empty string.
   std::string observe(const State& s) {
-    double v2 = 0.0;
-    std::size_t at = 0;
-    for (std::size_t i = 0; i < s.fluid.size(); ++i) {
-      const double q = s.fluid.v[i].squaredNorm();
-      if (q > v2) {
-        v2 = q;
-        at = i;
-      }
-    }
-    const double mach = std::sqrt(v2) / c_s;
+    const FastestParticle fastest = fastest_fluid_particle(s);
+    const double mach = std::sqrt(fastest.speed2) / c_s;
     if (mach > largest) largest = mach;
     if (warned || mach <= warn_above) return {};
     warned = true;
     return "warning: Mach number " + number_text(mach, 4) + " at step " + std::to_string(s.step) + ", t = " +
-           number_text(s.time, 6) + " s (fluid particle " + std::to_string(s.fluid.id[at]) + "), above " +
+           number_text(s.time, 6) + " s (fluid particle " + std::to_string(s.fluid.id[fastest.index]) + "), above " +
            number_text(warn_above, 3) + ": the weakly compressible fluid's density varies there by M^2/2 to M^2 (" +
            number_text(50.0 * mach * mach, 2) + "-" + number_text(100.0 * mach * mach, 2) +
            " %); raise fluid.sound_speed to about 10 x the largest speed (Monaghan 1994)";

@@ -13,6 +13,8 @@
 #include <limits>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "case/case_parser.hpp"
 #include "run/start.hpp"
 #include "io/h5.hpp"
@@ -327,10 +329,7 @@ BOOST_AUTO_TEST_CASE(the_largest_mach_number_is_in_the_manifest_and_survives_a_r
   }
   auto largest = [&]() {
     std::ifstream f(dir / "run.json");
-    const std::string t((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-    const auto k = t.find("\"largest_mach\": ");
-    BOOST_REQUIRE(k != std::string::npos);
-    return std::stod(t.substr(k + 16));
+    return nlohmann::json::parse(f).at("largest_mach").get<double>();
   };
   RunOptions o;
   o.case_path = case_file;
