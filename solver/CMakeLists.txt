@@ -24,6 +24,7 @@ add_library(particula_solver STATIC
   physics/spring_dashpot_contact.cpp
   sim/models.cpp
   sim/evaluate.cpp
+  sim/full_stress_pair_terms_avx512.cpp
   sim/simulation.cpp
   sim/stability.cpp
   io/atomic_file.cpp
@@ -37,9 +38,10 @@ add_library(particula_solver STATIC
   ${PARTICULA_REVISION_CPP}
 )
 add_dependencies(particula_solver particula_revision)
-# The pair scan's loops: no fused multiply-add in either version (the AVX-512 one is chosen at run
-# time), so that their sums round alike on every machine (neighbours/pair_scan.hpp).
-set_source_files_properties(neighbours/pair_scan.cpp neighbours/pair_scan_avx512.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+# The pair scan's loops and the AVX-512 pair terms: no fused multiply-add (the AVX-512 versions are
+# chosen at run time), so that their sums round alike on every machine (neighbours/pair_scan.hpp,
+# sim/full_stress_pair_terms.hpp).
+set_source_files_properties(neighbours/pair_scan.cpp neighbours/pair_scan_avx512.cpp sim/full_stress_pair_terms_avx512.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 target_include_directories(particula_solver PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated ${TOML11_INCLUDE_DIR} ${HDF5_INCLUDE_DIRS})
 target_link_libraries(particula_solver PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX ${HDF5_C_LIBRARIES} nlohmann_json::nlohmann_json)

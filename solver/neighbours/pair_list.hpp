@@ -81,6 +81,20 @@ struct PairList {
 
   bool has_w() const { return with_w_; }
 
+  // The pairs of query i as arrays, for a pass that computes its pair terms several pairs at a
+  // time (sim/evaluate.cpp): the neighbours j and the factors f, n of them; query_positions(),
+  // neighbour_positions() and nearest_image() give the separations as for_each() does.
+  struct Row {
+    const std::uint32_t* j;
+    const double* f;
+    std::uint32_t n;
+  };
+  Row row(std::size_t i) const { return {j.data() + begin[i], f.data() + begin[i], end[i] - begin[i]}; }
+  const Vec* query_positions() const { return xq_; }
+  const Vec* neighbour_positions() const { return xn_; }
+  bool periodic() const { return periodic_; }
+  const Vec& period() const { return period_; }
+
   // Whether the scan runs its AVX-512 loops (pair_scan.hpp; the same pairs and bits as the
   // baseline loops): by default where the processor has them; a test may turn them off.
   void use_avx512(bool on) { avx512_ = on && pair_scan_avx512_available(); }
@@ -104,9 +118,10 @@ struct PairList {
     }
   }
 
+ public:
   // x_ij folded into (-L/2, L/2] along the periodic directions (a pair is within the support,
   // less than L/2: the cell list refuses a shorter periodic direction).
-  Vec nearest_image(Vec d) const {
+  [[gnu::always_inline]] Vec nearest_image(Vec d) const {
     for (int a = 0; a < dim; ++a) {
       if (period_[a] == 0.0) continue;
       if (d[a] > 0.5 * period_[a]) d[a] -= period_[a];
@@ -115,6 +130,7 @@ struct PairList {
     return d;
   }
 
+ private:
   // Region sizes from region_size(block): base_ and the arrays' lengths.
   template <class RegionSize>
   void plan(RegionSize&& region_size);

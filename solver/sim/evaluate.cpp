@@ -1,4 +1,5 @@
 #include "sim/evaluate.hpp"
+#include "sim/full_stress_pair_terms.hpp"
 #include "sim/pair_acceleration.hpp"
 
 #include "bodies/rigid_motion.hpp"
@@ -141,6 +142,51 @@ void extrapolate_stress(const FluidParticles& F, const PairList& to_fluid, Solid
   }
 }
 
+// The catalogue's models, whose fluid-fluid terms have an AVX-512 version (sim/full_stress_pair_terms.hpp).
+template <class PM>
+inline constexpr bool has_avx512_pair_terms = std::is_same_v<PM, PairModels<FullStressTerm<true>, true>>;
+
+// a += the fluid-fluid terms of particle i, eight pairs at a time, summed in the list's order.
+void add_full_stress_pair_terms(const Models& M, const FluidParticles& F, const Reciprocals& RF, const Mat* grad_v,
+                                const PairList& L, std::int64_t i, Vec& a) {
+  FullStressRow r;
+  r.eta2 = 0.01 * M.h * M.h;
+  r.two_mu = 2.0 * M.viscous.mu;
+  r.stabilisation = M.viscous.stabilisation;
+  r.av_h = M.artificial.h;
+  r.minus_alpha_cs = -M.artificial.alpha * M.artificial.c_s;
+  r.beta = M.artificial.beta;
+  r.xi = L.query_positions()[i];
+  r.vi = F.v[i];
+  r.rho_i = F.rho[i];
+  r.inv_rho_i = RF.inv_rho[i];
+  r.p_rho_i = RF.p_rho[i];
+  r.tau_i = F.tau[i];
+  r.grad_v_i = grad_v[i];
+  r.x = L.neighbour_positions();
+  r.v = F.v.data();
+  r.m = F.m.data();
+  r.rho = F.rho.data();
+  r.inv_rho = RF.inv_rho.data();
+  r.p_rho = RF.p_rho.data();
+  r.tau = F.tau.data();
+  r.grad_v = grad_v;
+  r.periodic = L.periodic();
+  r.period = L.period();
+  constexpr std::uint32_t chunk = 64;
+  alignas(64) double ax[chunk], ay[chunk];
+  const PairList::Row row = L.row(static_cast<std::size_t>(i));
+  for (std::uint32_t k0 = 0; k0 < row.n; k0 += chunk) {
+    const std::uint32_t n = std::min(chunk, row.n - k0);
+    full_stress_pair_terms_avx512(r, row.j + k0, row.f + k0, n, ax, ay);
+    for (std::uint32_t l = 0; l < n; ++l) {
+      if (row.j[k0 + l] == static_cast<std::uint32_t>(i)) continue;
+      a[0] += ax[l];
+      a[1] += ay[l];
+    }
+  }
+}
+
 template <class PM>
 void fluid_rates_with(const Models& M, State& S, const Neighbours& N, const Scratch& X) {
   auto& F = S.fluid;
@@ -151,14 +197,20 @@ void fluid_rates_with(const Models& M, State& S, const Neighbours& N, const Scra
   constexpr bool with_grad_v = PM::Viscosity::velocity_gradient;
   const Mat* G = with_grad_v ? X.grad_v.data() : nullptr;
   auto grad_v = [&](std::int64_t k) -> const Mat& { return with_grad_v ? G[k] : zero_mat; };
+  // the fluid-fluid terms eight at a time where the models have that version and the processor runs it
+  const bool avx512 = has_avx512_pair_terms<PM> && X.avx512_pair_terms && full_stress_pair_terms_avx512_available();
   N.fluid_blocks.for_each([&](std::int64_t i) {
     const Side si{F.m[i], F.rho[i], RF.inv_rho[i], RF.p_rho[i], F.tau[i], grad_v(i), F.v[i], F.v[i]};
     Vec a = M.gravity;
-    N.ff.for_each(i, [&](std::uint32_t j, const Vec& xij, double, const Vec& gw) __attribute__((always_inline)) {
-      if (j == static_cast<std::uint32_t>(i)) return;
-      const Side sj{F.m[j], F.rho[j], RF.inv_rho[j], RF.p_rho[j], F.tau[j], grad_v(j), F.v[j], F.v[j]};
-      a += pair_acceleration<PM>(M, si, sj, xij, gw);
-    });
+    if (avx512) {
+      if constexpr (has_avx512_pair_terms<PM>) add_full_stress_pair_terms(M, F, RF, G, N.ff, i, a);
+    } else {
+      N.ff.for_each(i, [&](std::uint32_t j, const Vec& xij, double, const Vec& gw) __attribute__((always_inline)) {
+        if (j == static_cast<std::uint32_t>(i)) return;
+        const Side sj{F.m[j], F.rho[j], RF.inv_rho[j], RF.p_rho[j], F.tau[j], grad_v(j), F.v[j], F.v[j]};
+        a += pair_acceleration<PM>(M, si, sj, xij, gw);
+      });
+    }
     auto ghost = [&](const SolidParticles& s, const Reciprocals& R) {
       return [&](std::uint32_t j, const Vec& xij, double, const Vec& gw) __attribute__((always_inline)) {
         const Side sj{s.rho[j] * s.volume[j], s.rho[j], R.inv_rho[j], R.p_rho[j], s.tau[j], zero_mat, s.v[j], s.v_ghost[j], s.omega[j]};

@@ -37,6 +37,9 @@ struct Scratch {
   Reciprocals fluid_recip, wall_recip, body_recip;
   FluidParticles reorder;      // the buffers for sorting the fluid by cell (core/particle_fields.hpp)
   StepTimes times;             // accumulated by evaluate() and Simulation::step()
+  // The fluid-fluid momentum terms of the catalogue's models eight pairs at a time where the
+  // processor has AVX-512 (sim/full_stress_pair_terms.hpp; the same bits): a test may turn it off.
+  bool avx512_pair_terms = true;
 };
 
 void build_neighbours(const Models& models, const Domain& domain, const State& state, Neighbours& n);

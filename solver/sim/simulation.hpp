@@ -45,6 +45,9 @@ class Simulation {
   // Wall time per phase and pair interactions, summed over the steps since the last reset.
   const StepTimes& step_times() const { return scratch_.times; }
   void reset_step_times() { scratch_.times = StepTimes{}; }
+  // Whether the catalogue's fluid-fluid momentum terms run eight pairs at a time where the
+  // processor has AVX-512 (the default; the same bits either way, sim/full_stress_pair_terms.hpp).
+  void use_avx512_pair_terms(bool on) { scratch_.avx512_pair_terms = on; }
   // Pair interactions within the support at the last evaluation (all pair lists).
   std::size_t pair_interactions() const;
   // Bytes held by the particle stores, cell lists and pair lists (capacity).

@@ -16,6 +16,7 @@ set(PARTICULA_UNIT_TESTS
   test_solid_viscosity
   test_case_keys
   test_viscosity_model
+  test_full_stress_pair_terms
 )
 foreach(t ${PARTICULA_UNIT_TESTS})
   add_executable(${t} ${t}.cpp)

@@ -56,6 +56,26 @@ BOOST_AUTO_TEST_CASE(one_and_two_threads_give_the_same_bits) {
   }
 }
 
+// The fluid-fluid momentum terms eight pairs at a time (AVX-512, where the processor has it) and
+// one at a time give the same run, bit for bit: small_scene has the catalogue's models (the
+// stabilised full stress with artificial viscosity), the ones with the AVX-512 version.
+BOOST_AUTO_TEST_CASE(avx512_pair_terms_give_the_scalar_run) {
+  const Case c = parse_case(test::small_scene(), "small_scene");
+  BOOST_TEST(c.numerics.viscosity == "full_stress");
+  BOOST_TEST(c.numerics.particle_scale_stabilisation > 0.0);
+  BOOST_TEST(c.numerics.alpha > 0.0);
+  omp_set_num_threads(2);
+  auto run = [&](bool avx512) {
+    Simulation sim = start_simulation(c);
+    sim.use_avx512_pair_terms(avx512);
+    for (int k = 0; k < 120; ++k) sim.step();
+    return sim.state();
+  };
+  const State wide = run(true);
+  BOOST_TEST(same_state(wide, run(false)));
+  BOOST_TEST(!same_state(wide, run_steps(test::small_scene(), 1, 0)));
+}
+
 BOOST_AUTO_TEST_CASE(restart_continues_bit_for_bit) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / ("particula_restart_" + std::to_string(::getpid()));

@@ -1,0 +1,150 @@
+// The AVX-512 version of the catalogue's momentum pair terms (full_stress_pair_terms.hpp). Built
+// for AVX-512 F, VL and DQ by its target attribute and with -ffp-contract=off
+// (solver/CMakeLists.txt); called only where the processor has them.
+//
+// Each line below is the operation of the scalar term (sim/pair_acceleration.hpp,
+// physics/pair_terms.hpp, physics/full_stress_limache2012.hpp, physics/monaghan1992.hpp) in the
+// order the scalar code performs it, lane by lane. Where Eigen evaluates an expression in an order
+// of its own, the order is Eigen's: it rewrites s * (A * x) as (s * A) * x.
+#include "sim/full_stress_pair_terms.hpp"
+
+#include <immintrin.h>
+
+namespace particula {
+
+static_assert(dim == 2, "the AVX-512 pair terms are written for 2D");
+static_assert(sizeof(Vec) == 2 * sizeof(double) && sizeof(Mat) == 4 * sizeof(double),
+              "Vec and Mat are read as packed doubles (Mat column-major)");
+
+bool full_stress_pair_terms_avx512_available() {
+  return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
+         __builtin_cpu_supports("avx512dq");
+}
+
+namespace {
+
+#define PAIR_TERMS_TARGET __attribute__((target("avx512f,avx512vl,avx512dq")))
+
+PAIR_TERMS_TARGET inline __m512d gather(__mmask8 k, __m256i index, const double* base) {
+  return _mm512_mask_i32gather_pd(_mm512_setzero_pd(), k, index, base, 8);
+}
+
+// x_ij folded into (-L/2, L/2] as PairList::nearest_image does: d - L above L/2, else d + L below
+// -L/2 (the two are exclusive).
+PAIR_TERMS_TARGET inline __m512d fold(__m512d d, double period) {
+  if (period == 0.0) return d;
+  const __m512d L = _mm512_set1_pd(period);
+  const __mmask8 above = _mm512_cmp_pd_mask(d, _mm512_set1_pd(0.5 * period), _CMP_GT_OQ);
+  const __mmask8 below = _mm512_cmp_pd_mask(d, _mm512_set1_pd(-0.5 * period), _CMP_LT_OQ);
+  d = _mm512_mask_sub_pd(d, above, d, L);
+  return _mm512_mask_add_pd(d, below & static_cast<__mmask8>(~above), d, L);
+}
+
+}  // namespace
+
+PAIR_TERMS_TARGET void full_stress_pair_terms_avx512(const FullStressRow& r, const std::uint32_t* j,
+                                                     const double* f, std::uint32_t n, double* ax,
+                                                     double* ay) {
+  const __m512d eta2 = _mm512_set1_pd(r.eta2);
+  const __m512d two_mu = _mm512_set1_pd(r.two_mu);
+  const __m512d stabilisation = _mm512_set1_pd(r.stabilisation);
+  const __m512d av_h = _mm512_set1_pd(r.av_h);
+  const __m512d minus_alpha_cs = _mm512_set1_pd(r.minus_alpha_cs);
+  const __m512d beta = _mm512_set1_pd(r.beta);
+  const __m512d one = _mm512_set1_pd(1.0), two = _mm512_set1_pd(2.0), half = _mm512_set1_pd(0.5);
+  const __m512d sign = _mm512_set1_pd(-0.0);
+  const __m512d xi0 = _mm512_set1_pd(r.xi[0]), xi1 = _mm512_set1_pd(r.xi[1]);
+  const __m512d vi0 = _mm512_set1_pd(r.vi[0]), vi1 = _mm512_set1_pd(r.vi[1]);
+  const __m512d rho_i = _mm512_set1_pd(r.rho_i), inv_rho_i = _mm512_set1_pd(r.inv_rho_i);
+  const __m512d p_rho_i = _mm512_set1_pd(r.p_rho_i);
+  // column-major: (0,0), (1,0), (0,1), (1,1)
+  const __m512d ti00 = _mm512_set1_pd(r.tau_i(0, 0)), ti10 = _mm512_set1_pd(r.tau_i(1, 0));
+  const __m512d ti01 = _mm512_set1_pd(r.tau_i(0, 1)), ti11 = _mm512_set1_pd(r.tau_i(1, 1));
+  const __m512d gi00 = _mm512_set1_pd(r.grad_v_i(0, 0)), gi10 = _mm512_set1_pd(r.grad_v_i(1, 0));
+  const __m512d gi01 = _mm512_set1_pd(r.grad_v_i(0, 1)), gi11 = _mm512_set1_pd(r.grad_v_i(1, 1));
+  const double* x = r.x->data();
+  const double* v = r.v->data();
+  const double* tau = r.tau->data();
+  const double* grad_v = r.grad_v->data();
+  const double* mass = r.m;
+  const double* inv_rho = r.inv_rho;
+  const double* p_rho = r.p_rho;
+  const double* rho = r.rho;
+  const bool periodic = r.periodic;
+  const double period0 = r.period[0], period1 = r.period[1];
+
+  for (std::uint32_t k0 = 0; k0 < n; k0 += 8) {
+    const std::uint32_t left = n - k0;
+    const __mmask8 k = left >= 8 ? static_cast<__mmask8>(0xFF) : static_cast<__mmask8>((1u << left) - 1u);
+    const __m256i jj = _mm256_maskz_loadu_epi32(k, j + k0);
+    const __m256i j2 = _mm256_slli_epi32(jj, 1);
+    const __m256i j4 = _mm256_slli_epi32(jj, 2);
+
+    // x_ij = x_i - x_j (nearest image), grad_i W = f x_ij
+    __m512d x0 = _mm512_sub_pd(xi0, gather(k, j2, x));
+    __m512d x1 = _mm512_sub_pd(xi1, gather(k, j2, x + 1));
+    if (periodic) {
+      x0 = fold(x0, period0);
+      x1 = fold(x1, period1);
+    }
+    const __m512d fk = _mm512_maskz_loadu_pd(k, f + k0);
+    const __m512d g0 = _mm512_mul_pd(fk, x0);
+    const __m512d g1 = _mm512_mul_pd(fk, x1);
+
+    // pair_geometry: inv_r2 = 1 / (|x|^2 + eta^2), mrr = m_j / (rho_i rho_j),
+    // morris = 2 mu mrr (x . grad W) inv_r2
+    const __m512d r2 = _mm512_add_pd(_mm512_mul_pd(x0, x0), _mm512_mul_pd(x1, x1));
+    const __m512d inv_r2 = _mm512_div_pd(one, _mm512_add_pd(r2, eta2));
+    const __m512d m = gather(k, jj, mass);
+    const __m512d inv_rho_j = gather(k, jj, inv_rho);
+    const __m512d mrr = _mm512_mul_pd(_mm512_mul_pd(m, inv_rho_i), inv_rho_j);
+    const __m512d xg = _mm512_add_pd(_mm512_mul_pd(x0, g0), _mm512_mul_pd(x1, g1));
+    const __m512d morris = _mm512_mul_pd(_mm512_mul_pd(_mm512_mul_pd(two_mu, mrr), xg), inv_r2);
+
+    // pressure_along: -(m_j ((p_i/rho_i)(1/rho_j) + (p_j/rho_j)(1/rho_i)))
+    const __m512d p_rho_j = gather(k, jj, p_rho);
+    __m512d along = _mm512_xor_pd(
+        sign, _mm512_mul_pd(m, _mm512_add_pd(_mm512_mul_pd(p_rho_i, inv_rho_j), _mm512_mul_pd(p_rho_j, inv_rho_i))));
+
+    // Eq. (17): (mrr (tau_i + tau_j)) . grad W
+    const __m512d t00 = _mm512_mul_pd(mrr, _mm512_add_pd(ti00, gather(k, j4, tau)));
+    const __m512d t10 = _mm512_mul_pd(mrr, _mm512_add_pd(ti10, gather(k, j4, tau + 1)));
+    const __m512d t01 = _mm512_mul_pd(mrr, _mm512_add_pd(ti01, gather(k, j4, tau + 2)));
+    const __m512d t11 = _mm512_mul_pd(mrr, _mm512_add_pd(ti11, gather(k, j4, tau + 3)));
+    __m512d a0 = _mm512_add_pd(_mm512_mul_pd(t00, g0), _mm512_mul_pd(t01, g1));
+    __m512d a1 = _mm512_add_pd(_mm512_mul_pd(t10, g0), _mm512_mul_pd(t11, g1));
+
+    // the stabilisation: d = (v_i - v_j) - (0.5 (grad v_i + grad v_j)) . x_ij, a += (c morris) d
+    const __m512d vj0 = gather(k, j2, v), vj1 = gather(k, j2, v + 1);
+    const __m512d s00 = _mm512_mul_pd(half, _mm512_add_pd(gi00, gather(k, j4, grad_v)));
+    const __m512d s10 = _mm512_mul_pd(half, _mm512_add_pd(gi10, gather(k, j4, grad_v + 1)));
+    const __m512d s01 = _mm512_mul_pd(half, _mm512_add_pd(gi01, gather(k, j4, grad_v + 2)));
+    const __m512d s11 = _mm512_mul_pd(half, _mm512_add_pd(gi11, gather(k, j4, grad_v + 3)));
+    const __m512d dv0 = _mm512_sub_pd(vi0, vj0), dv1 = _mm512_sub_pd(vi1, vj1);
+    const __m512d d0 = _mm512_sub_pd(dv0, _mm512_add_pd(_mm512_mul_pd(s00, x0), _mm512_mul_pd(s01, x1)));
+    const __m512d d1 = _mm512_sub_pd(dv1, _mm512_add_pd(_mm512_mul_pd(s10, x0), _mm512_mul_pd(s11, x1)));
+    const __m512d cm = _mm512_mul_pd(stabilisation, morris);
+    a0 = _mm512_add_pd(a0, _mm512_mul_pd(cm, d0));
+    a1 = _mm512_add_pd(a1, _mm512_mul_pd(cm, d1));
+
+    // Monaghan: for v_ij . x_ij < 0, along -= m_j Pi_ij,
+    // Pi_ij = (-alpha c mu_ij + beta mu_ij^2) 2 / (rho_i + rho_j), mu_ij = h (v_ij . x_ij) inv_r2
+    const __m512d vx = _mm512_add_pd(_mm512_mul_pd(dv0, x0), _mm512_mul_pd(dv1, x1));
+    const __m512d mu_ij = _mm512_mul_pd(_mm512_mul_pd(av_h, vx), inv_r2);
+    const __m512d rho_j = gather(k, jj, rho);
+    const __m512d pi = _mm512_div_pd(
+        _mm512_mul_pd(_mm512_add_pd(_mm512_mul_pd(minus_alpha_cs, mu_ij), _mm512_mul_pd(_mm512_mul_pd(beta, mu_ij), mu_ij)),
+                      two),
+        _mm512_add_pd(rho_i, rho_j));
+    const __mmask8 approaching = _mm512_cmp_pd_mask(vx, _mm512_setzero_pd(), _CMP_LT_OQ);
+    along = _mm512_mask_sub_pd(along, approaching, along, _mm512_mul_pd(m, pi));
+
+    // a + along grad W
+    _mm512_mask_storeu_pd(ax + k0, k, _mm512_add_pd(a0, _mm512_mul_pd(along, g0)));
+    _mm512_mask_storeu_pd(ay + k0, k, _mm512_add_pd(a1, _mm512_mul_pd(along, g1)));
+  }
+}
+
+#undef PAIR_TERMS_TARGET
+
+}  // namespace particula
