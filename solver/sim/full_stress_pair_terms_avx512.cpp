@@ -10,6 +10,8 @@
 
 #include <immintrin.h>
 
+#include <cstddef>
+
 namespace particula {
 
 static_assert(dim == 2, "the AVX-512 pair terms are written for 2D");
@@ -25,6 +27,14 @@ namespace {
 
 #define PAIR_TERMS_TARGET __attribute__((target("avx512f,avx512vl,avx512dq")))
 
+// The lanes of pairs k0 .. k0 + 7 of a row of n, and their neighbours in idx: a lane past the
+// row's end reads the row's first neighbour (its result is not stored).
+PAIR_TERMS_TARGET inline __mmask8 lanes(const std::uint32_t* j, std::uint32_t k0, std::uint32_t n,
+                                        std::uint32_t idx[8]) {
+  for (std::uint32_t l = 0; l < 8; ++l) idx[l] = j[k0 + (k0 + l < n ? l : 0)];
+  return n - k0 >= 8 ? static_cast<__mmask8>(0xFF) : static_cast<__mmask8>((1u << (n - k0)) - 1u);
+}
+
 PAIR_TERMS_TARGET inline __m512d gather(__mmask8 k, __m256i index, const double* base) {
   return _mm512_mask_i32gather_pd(_mm512_setzero_pd(), k, index, base, 8);
 }
@@ -38,6 +48,48 @@ PAIR_TERMS_TARGET inline __m512d fold(__m512d d, double period) {
   const __mmask8 below = _mm512_cmp_pd_mask(d, _mm512_set1_pd(-0.5 * period), _CMP_LT_OQ);
   d = _mm512_mask_sub_pd(d, above, d, L);
   return _mm512_mask_add_pd(d, below & static_cast<__mmask8>(~above), d, L);
+}
+
+// The Vec (2 doubles) and the Mat (4 doubles, column-major) of the particles idx[0..7] of an array
+// of them, one component per register across the eight lanes: eight row loads and a transpose,
+// cheaper than a gather per component (a gather is eight loads of its own). (Helpers, not
+// lambdas: a lambda does not inherit the target attribute; masked loads and broadcasts, not the
+// cast and insert intrinsics, which GCC 12 warns about.)
+PAIR_TERMS_TARGET inline const double* row(const double* base, std::size_t width, std::uint32_t j) {
+  return base + width * static_cast<std::size_t>(j);
+}
+
+PAIR_TERMS_TARGET inline void load_vecs(const double* base, const std::uint32_t* idx, __m512d& c0, __m512d& c1) {
+  // lo: the rows of lanes 0-3, one per 128-bit lane; hi: lanes 4-7
+  __m512d lo = _mm512_maskz_loadu_pd(0x03, row(base, 2, idx[0]));
+  __m512d hi = _mm512_maskz_loadu_pd(0x03, row(base, 2, idx[4]));
+  for (int l = 1; l < 4; ++l) {
+    const __mmask8 lane = static_cast<__mmask8>(0x03u << (2 * l));
+    lo = _mm512_mask_broadcast_f64x2(lo, lane, _mm_loadu_pd(row(base, 2, idx[l])));
+    hi = _mm512_mask_broadcast_f64x2(hi, lane, _mm_loadu_pd(row(base, 2, idx[l + 4])));
+  }
+  c0 = _mm512_permutex2var_pd(lo, _mm512_setr_epi64(0, 2, 4, 6, 8, 10, 12, 14), hi);
+  c1 = _mm512_permutex2var_pd(lo, _mm512_setr_epi64(1, 3, 5, 7, 9, 11, 13, 15), hi);
+}
+
+// The rows of particles j (low half) and k (high half).
+PAIR_TERMS_TARGET inline __m512d mat_rows(const double* base, std::uint32_t j, std::uint32_t k) {
+  return _mm512_mask_broadcast_f64x4(_mm512_maskz_loadu_pd(0x0F, row(base, 4, j)), 0xF0, _mm256_loadu_pd(row(base, 4, k)));
+}
+
+PAIR_TERMS_TARGET inline void load_mats(const double* base, const std::uint32_t* idx, __m512d c[4]) {
+  const __m512d a = mat_rows(base, idx[0], idx[4]), b = mat_rows(base, idx[1], idx[5]);
+  const __m512d e = mat_rows(base, idx[2], idx[6]), d = mat_rows(base, idx[3], idx[7]);
+  // a, b, e, d hold lanes (0, 4), (1, 5), (2, 6), (3, 7). ab0 = (a0 b0 a4 b4 a1 b1 a5 b5) and ab2 the
+  // same for components 2 and 3; then component c of lanes 0-7 is (a_c b_c e_c d_c a'_c b'_c e'_c d'_c).
+  const __m512i pair01 = _mm512_setr_epi64(0, 8, 4, 12, 1, 9, 5, 13), pair23 = _mm512_setr_epi64(2, 10, 6, 14, 3, 11, 7, 15);
+  const __m512d ab0 = _mm512_permutex2var_pd(a, pair01, b), ed0 = _mm512_permutex2var_pd(e, pair01, d);
+  const __m512d ab2 = _mm512_permutex2var_pd(a, pair23, b), ed2 = _mm512_permutex2var_pd(e, pair23, d);
+  const __m512i even = _mm512_setr_epi64(0, 1, 8, 9, 2, 3, 10, 11), odd = _mm512_setr_epi64(4, 5, 12, 13, 6, 7, 14, 15);
+  c[0] = _mm512_permutex2var_pd(ab0, even, ed0);
+  c[1] = _mm512_permutex2var_pd(ab0, odd, ed0);
+  c[2] = _mm512_permutex2var_pd(ab2, even, ed2);
+  c[3] = _mm512_permutex2var_pd(ab2, odd, ed2);
 }
 
 }  // namespace
@@ -74,15 +126,15 @@ PAIR_TERMS_TARGET void full_stress_pair_terms_avx512(const FullStressRow& r, con
   const double period0 = r.period[0], period1 = r.period[1];
 
   for (std::uint32_t k0 = 0; k0 < n; k0 += 8) {
-    const std::uint32_t left = n - k0;
-    const __mmask8 k = left >= 8 ? static_cast<__mmask8>(0xFF) : static_cast<__mmask8>((1u << left) - 1u);
+    std::uint32_t idx[8];
+    const __mmask8 k = lanes(j, k0, n, idx);
     const __m256i jj = _mm256_maskz_loadu_epi32(k, j + k0);
-    const __m256i j2 = _mm256_slli_epi32(jj, 1);
-    const __m256i j4 = _mm256_slli_epi32(jj, 2);
 
     // x_ij = x_i - x_j (nearest image), grad_i W = f x_ij
-    __m512d x0 = _mm512_sub_pd(xi0, gather(k, j2, x));
-    __m512d x1 = _mm512_sub_pd(xi1, gather(k, j2, x + 1));
+    __m512d xj0, xj1;
+    load_vecs(x, idx, xj0, xj1);
+    __m512d x0 = _mm512_sub_pd(xi0, xj0);
+    __m512d x1 = _mm512_sub_pd(xi1, xj1);
     if (periodic) {
       x0 = fold(x0, period0);
       x1 = fold(x1, period1);
@@ -107,19 +159,23 @@ PAIR_TERMS_TARGET void full_stress_pair_terms_avx512(const FullStressRow& r, con
         sign, _mm512_mul_pd(m, _mm512_add_pd(_mm512_mul_pd(p_rho_i, inv_rho_j), _mm512_mul_pd(p_rho_j, inv_rho_i))));
 
     // Eq. (17): (mrr (tau_i + tau_j)) . grad W
-    const __m512d t00 = _mm512_mul_pd(mrr, _mm512_add_pd(ti00, gather(k, j4, tau)));
-    const __m512d t10 = _mm512_mul_pd(mrr, _mm512_add_pd(ti10, gather(k, j4, tau + 1)));
-    const __m512d t01 = _mm512_mul_pd(mrr, _mm512_add_pd(ti01, gather(k, j4, tau + 2)));
-    const __m512d t11 = _mm512_mul_pd(mrr, _mm512_add_pd(ti11, gather(k, j4, tau + 3)));
+    __m512d tj[4];
+    load_mats(tau, idx, tj);
+    const __m512d t00 = _mm512_mul_pd(mrr, _mm512_add_pd(ti00, tj[0]));
+    const __m512d t10 = _mm512_mul_pd(mrr, _mm512_add_pd(ti10, tj[1]));
+    const __m512d t01 = _mm512_mul_pd(mrr, _mm512_add_pd(ti01, tj[2]));
+    const __m512d t11 = _mm512_mul_pd(mrr, _mm512_add_pd(ti11, tj[3]));
     __m512d a0 = _mm512_add_pd(_mm512_mul_pd(t00, g0), _mm512_mul_pd(t01, g1));
     __m512d a1 = _mm512_add_pd(_mm512_mul_pd(t10, g0), _mm512_mul_pd(t11, g1));
 
     // the stabilisation: d = (v_i - v_j) - (0.5 (grad v_i + grad v_j)) . x_ij, a += (c morris) d
-    const __m512d vj0 = gather(k, j2, v), vj1 = gather(k, j2, v + 1);
-    const __m512d s00 = _mm512_mul_pd(half, _mm512_add_pd(gi00, gather(k, j4, grad_v)));
-    const __m512d s10 = _mm512_mul_pd(half, _mm512_add_pd(gi10, gather(k, j4, grad_v + 1)));
-    const __m512d s01 = _mm512_mul_pd(half, _mm512_add_pd(gi01, gather(k, j4, grad_v + 2)));
-    const __m512d s11 = _mm512_mul_pd(half, _mm512_add_pd(gi11, gather(k, j4, grad_v + 3)));
+    __m512d vj0, vj1, gj[4];
+    load_vecs(v, idx, vj0, vj1);
+    load_mats(grad_v, idx, gj);
+    const __m512d s00 = _mm512_mul_pd(half, _mm512_add_pd(gi00, gj[0]));
+    const __m512d s10 = _mm512_mul_pd(half, _mm512_add_pd(gi10, gj[1]));
+    const __m512d s01 = _mm512_mul_pd(half, _mm512_add_pd(gi01, gj[2]));
+    const __m512d s11 = _mm512_mul_pd(half, _mm512_add_pd(gi11, gj[3]));
     const __m512d dv0 = _mm512_sub_pd(vi0, vj0), dv1 = _mm512_sub_pd(vi1, vj1);
     const __m512d d0 = _mm512_sub_pd(dv0, _mm512_add_pd(_mm512_mul_pd(s00, x0), _mm512_mul_pd(s01, x1)));
     const __m512d d1 = _mm512_sub_pd(dv1, _mm512_add_pd(_mm512_mul_pd(s10, x0), _mm512_mul_pd(s11, x1)));
