@@ -24,9 +24,13 @@ struct Side {
 
 inline const Mat zero_mat = Mat::Zero();
 
-// 1/rho and p/rho per particle of one set, for the pair loops (no pair divides).
+// 1/rho and p/rho per particle of one set, for the pair loops (no pair divides). For the fluid
+// under the catalogue's models, also m, rho, 1/rho and p/rho side by side (4 per particle; empty
+// otherwise), written with the new densities' reciprocals: the AVX-512 momentum terms load a
+// neighbour's four as one row (sim/full_stress_pair_terms.hpp).
 struct Reciprocals {
   std::vector<double> inv_rho, p_rho;
+  std::vector<double> packed;
 };
 
 [[gnu::always_inline]] inline void set_reciprocals(Reciprocals& r, std::int64_t i, double rho, double p) {

@@ -50,6 +50,13 @@ void reciprocals(const State& S, Scratch& X) {
 [[gnu::always_inline]] inline void set_pressure(const Models& M, FluidParticles& F, Reciprocals& R, std::int64_t i) {
   F.p[i] = M.eos.pressure(F.rho[i]);
   set_reciprocals(R, i, F.rho[i], F.p[i]);
+  if (!R.packed.empty()) {
+    double* packed = R.packed.data() + 4 * i;
+    packed[0] = F.m[i];
+    packed[1] = F.rho[i];
+    packed[2] = R.inv_rho[i];
+    packed[3] = R.p_rho[i];
+  }
 }
 
 // Renormalised density gradient (Antuono et al. 2010): <grad rho>_i = (M_i^T)^-1 sum_j V_j (rho_j - rho_i) grad_i W,
@@ -165,10 +172,7 @@ void add_full_stress_pair_terms(const Models& M, const FluidParticles& F, const 
   r.grad_v_i = grad_v[i];
   r.x = L.neighbour_positions();
   r.v = F.v.data();
-  r.m = F.m.data();
-  r.rho = F.rho.data();
-  r.inv_rho = RF.inv_rho.data();
-  r.p_rho = RF.p_rho.data();
+  r.scalars = RF.packed.data();
   r.tau = F.tau.data();
   r.grad_v = grad_v;
   r.periodic = L.periodic();
@@ -321,6 +325,9 @@ void size_scratch(const Models& M, const State& S, Scratch& X) {
   X.shepard_bodies.resize(S.body_particles.size());
   with_pair_models(M, [&](auto pm) {
     if constexpr (decltype(pm)::Viscosity::velocity_gradient) X.grad_v.resize(S.fluid.size());
+    // the AVX-512 momentum terms' rows of m, rho, 1/rho, p/rho (written by set_pressure)
+    const bool packed = has_avx512_pair_terms<decltype(pm)> && X.avx512_pair_terms && full_stress_pair_terms_avx512_available();
+    X.fluid_recip.packed.resize(packed ? 4 * S.fluid.size() : 0);
   });
   X.moment.resize(S.body_particles.size());
   X.contact.assign(S.body_particles.size(), Vec::Zero());

@@ -31,13 +31,11 @@ struct FullStressRow {
   Vec xi = Vec::Zero(), vi = Vec::Zero();
   double rho_i = 0.0, inv_rho_i = 0.0, p_rho_i = 0.0;
   Mat tau_i = Mat::Zero(), grad_v_i = Mat::Zero();
-  // the neighbours' arrays, by index
+  // the neighbours' arrays, by index: positions, velocities, m, rho, 1/rho and p/rho side by side
+  // (Reciprocals::packed), stresses and velocity gradients
   const Vec* x = nullptr;
   const Vec* v = nullptr;
-  const double* m = nullptr;
-  const double* rho = nullptr;
-  const double* inv_rho = nullptr;
-  const double* p_rho = nullptr;
+  const double* scalars = nullptr;
   const Mat* tau = nullptr;
   const Mat* grad_v = nullptr;
   // the nearest periodic image along the directions whose period is not 0

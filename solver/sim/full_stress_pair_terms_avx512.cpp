@@ -35,10 +35,6 @@ PAIR_TERMS_TARGET inline __mmask8 lanes(const std::uint32_t* j, std::uint32_t k0
   return n - k0 >= 8 ? static_cast<__mmask8>(0xFF) : static_cast<__mmask8>((1u << (n - k0)) - 1u);
 }
 
-PAIR_TERMS_TARGET inline __m512d gather(__mmask8 k, __m256i index, const double* base) {
-  return _mm512_mask_i32gather_pd(_mm512_setzero_pd(), k, index, base, 8);
-}
-
 // x_ij folded into (-L/2, L/2] as PairList::nearest_image does: d - L above L/2, else d + L below
 // -L/2 (the two are exclusive).
 PAIR_TERMS_TARGET inline __m512d fold(__m512d d, double period) {
@@ -50,8 +46,8 @@ PAIR_TERMS_TARGET inline __m512d fold(__m512d d, double period) {
   return _mm512_mask_add_pd(d, below & static_cast<__mmask8>(~above), d, L);
 }
 
-// The Vec (2 doubles) and the Mat (4 doubles, column-major) of the particles idx[0..7] of an array
-// of them, one component per register across the eight lanes: eight row loads and a transpose,
+// The Vec (2 doubles) and the Mat (4 doubles, column-major; or any 4 doubles side by side) of the
+// particles idx[0..7] of an array of them, one component per register across the eight lanes: eight row loads and a transpose,
 // cheaper than a gather per component (a gather is eight loads of its own). (Helpers, not
 // lambdas: a lambda does not inherit the target attribute; masked loads and broadcasts, not the
 // cast and insert intrinsics, which GCC 12 warns about.)
@@ -118,17 +114,13 @@ PAIR_TERMS_TARGET void full_stress_pair_terms_avx512(const FullStressRow& r, con
   const double* v = r.v->data();
   const double* tau = r.tau->data();
   const double* grad_v = r.grad_v->data();
-  const double* mass = r.m;
-  const double* inv_rho = r.inv_rho;
-  const double* p_rho = r.p_rho;
-  const double* rho = r.rho;
+  const double* scalars = r.scalars;
   const bool periodic = r.periodic;
   const double period0 = r.period[0], period1 = r.period[1];
 
   for (std::uint32_t k0 = 0; k0 < n; k0 += 8) {
     std::uint32_t idx[8];
     const __mmask8 k = lanes(j, k0, n, idx);
-    const __m256i jj = _mm256_maskz_loadu_epi32(k, j + k0);
 
     // x_ij = x_i - x_j (nearest image), grad_i W = f x_ij
     __m512d xj0, xj1;
@@ -147,14 +139,15 @@ PAIR_TERMS_TARGET void full_stress_pair_terms_avx512(const FullStressRow& r, con
     // morris = 2 mu mrr (x . grad W) inv_r2
     const __m512d r2 = _mm512_add_pd(_mm512_mul_pd(x0, x0), _mm512_mul_pd(x1, x1));
     const __m512d inv_r2 = _mm512_div_pd(one, _mm512_add_pd(r2, eta2));
-    const __m512d m = gather(k, jj, mass);
-    const __m512d inv_rho_j = gather(k, jj, inv_rho);
+    // m_j, rho_j, 1/rho_j, p_j/rho_j
+    __m512d sj[4];
+    load_mats(scalars, idx, sj);
+    const __m512d m = sj[0], rho_j = sj[1], inv_rho_j = sj[2], p_rho_j = sj[3];
     const __m512d mrr = _mm512_mul_pd(_mm512_mul_pd(m, inv_rho_i), inv_rho_j);
     const __m512d xg = _mm512_add_pd(_mm512_mul_pd(x0, g0), _mm512_mul_pd(x1, g1));
     const __m512d morris = _mm512_mul_pd(_mm512_mul_pd(_mm512_mul_pd(two_mu, mrr), xg), inv_r2);
 
     // pressure_along: -(m_j ((p_i/rho_i)(1/rho_j) + (p_j/rho_j)(1/rho_i)))
-    const __m512d p_rho_j = gather(k, jj, p_rho);
     __m512d along = _mm512_xor_pd(
         sign, _mm512_mul_pd(m, _mm512_add_pd(_mm512_mul_pd(p_rho_i, inv_rho_j), _mm512_mul_pd(p_rho_j, inv_rho_i))));
 
@@ -187,7 +180,6 @@ PAIR_TERMS_TARGET void full_stress_pair_terms_avx512(const FullStressRow& r, con
     // Pi_ij = (-alpha c mu_ij + beta mu_ij^2) 2 / (rho_i + rho_j), mu_ij = h (v_ij . x_ij) inv_r2
     const __m512d vx = _mm512_add_pd(_mm512_mul_pd(dv0, x0), _mm512_mul_pd(dv1, x1));
     const __m512d mu_ij = _mm512_mul_pd(_mm512_mul_pd(av_h, vx), inv_r2);
-    const __m512d rho_j = gather(k, jj, rho);
     const __m512d pi = _mm512_div_pd(
         _mm512_mul_pd(_mm512_add_pd(_mm512_mul_pd(minus_alpha_cs, mu_ij), _mm512_mul_pd(_mm512_mul_pd(beta, mu_ij), mu_ij)),
                       two),

@@ -91,7 +91,7 @@ std::size_t Simulation::memory_bytes() const {
   b += N.ff.bytes() + N.fw.bytes() + N.fb.bytes() + N.wf.bytes() + N.bf.bytes();
   b += held(X.contact) + held(X.moment) + held(X.shepard_walls) + held(X.shepard_bodies) + held(X.grad_v) +
        set_bytes(X.reorder);
-  for (const Reciprocals* r : {&X.fluid_recip, &X.wall_recip, &X.body_recip}) b += held(r->inv_rho) + held(r->p_rho);
+  for (const Reciprocals* r : {&X.fluid_recip, &X.wall_recip, &X.body_recip}) b += held(r->inv_rho) + held(r->p_rho) + held(r->packed);
   return b;
 }
 

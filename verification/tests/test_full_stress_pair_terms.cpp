@@ -60,6 +60,14 @@ BOOST_AUTO_TEST_CASE(eight_at_a_time_gives_the_scalar_terms_bits) {
     M.artificial.c_s = 19.8;
     M.artificial.h = h;
 
+    // m, rho, 1/rho, p/rho side by side, as Reciprocals::packed holds them
+    std::vector<double> packed(4 * n);
+    for (std::size_t i = 0; i < n; ++i) {
+      packed[4 * i] = m[i];
+      packed[4 * i + 1] = rho[i];
+      packed[4 * i + 2] = inv_rho[i];
+      packed[4 * i + 3] = p_rho[i];
+    }
     FullStressRow r;
     r.eta2 = 0.01 * M.h * M.h;
     r.two_mu = 2.0 * M.viscous.mu;
@@ -69,10 +77,7 @@ BOOST_AUTO_TEST_CASE(eight_at_a_time_gives_the_scalar_terms_bits) {
     r.beta = M.artificial.beta;
     r.x = L.neighbour_positions();
     r.v = v.data();
-    r.m = m.data();
-    r.rho = rho.data();
-    r.inv_rho = inv_rho.data();
-    r.p_rho = p_rho.data();
+    r.scalars = packed.data();
     r.tau = tau.data();
     r.grad_v = grad_v.data();
     r.periodic = L.periodic();
