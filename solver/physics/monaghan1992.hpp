@@ -18,15 +18,13 @@ struct Monaghan1992 {
   // Subtracts m_j Pi_ij from the pair's term along grad_i W.
   template <bool Solid>
   [[gnu::always_inline]] void add_to(double& along, const Side& i, const Side& j, const Vec& xij, double inv_r2) const {
-    // Computed for every pair and selected, not branched on: whether a pair approaches is a coin
-    // toss the branch predictor loses half the time, in the hottest loop of a step. Subtracting
-    // +0 leaves `along` the same bits, so the sums are those of the branch.
     const double vx = (i.v - j.v).dot(xij);
-    const double mu_ij = h * vx * inv_r2;
-    double Pi = (-alpha * c_s * mu_ij + beta * mu_ij * mu_ij) * 2.0 / (i.rho + j.rho);
-    if constexpr (Solid) Pi *= solid_factor;
-    const double term = j.m * Pi;
-    along -= vx < 0.0 ? term : 0.0;
+    if (vx < 0.0) {
+      const double mu_ij = h * vx * inv_r2;
+      double Pi = (-alpha * c_s * mu_ij + beta * mu_ij * mu_ij) * 2.0 / (i.rho + j.rho);
+      if constexpr (Solid) Pi *= solid_factor;
+      along -= j.m * Pi;
+    }
   }
 };
 
