@@ -47,10 +47,10 @@ PAIR_TERMS_TARGET inline __m512d fold(__m512d d, double period) {
 }
 
 // The Vec (2 doubles) and the Mat (4 doubles, column-major; or any 4 doubles side by side) of the
-// particles idx[0..7] of an array of them, one component per register across the eight lanes: eight row loads and a transpose,
-// cheaper than a gather per component (a gather is eight loads of its own). (Helpers, not
-// lambdas: a lambda does not inherit the target attribute; masked loads and broadcasts, not the
-// cast and insert intrinsics, which GCC 12 warns about.)
+// particles idx[0..7] of an array of them, one component per register across the eight lanes:
+// eight row loads and a transpose, cheaper than a gather per component (a gather is eight loads of
+// its own). (Helpers, not lambdas: a lambda does not inherit the target attribute; masked loads
+// and broadcasts, not the cast and insert intrinsics, which GCC 12 warns about.)
 PAIR_TERMS_TARGET inline const double* row(const double* base, std::size_t width, std::uint32_t j) {
   return base + width * static_cast<std::size_t>(j);
 }
