@@ -153,16 +153,10 @@ void extrapolate_stress(const FluidParticles& F, const PairList& to_fluid, Solid
 template <class PM>
 inline constexpr bool has_avx512_pair_terms = std::is_same_v<PM, PairModels<FullStressTerm<true>, true>>;
 
-// a += the fluid-fluid terms of particle i, eight pairs at a time, summed in the list's order.
-void add_full_stress_pair_terms(const Models& M, const FluidParticles& F, const Reciprocals& RF, const Mat* grad_v,
+// a += the fluid-fluid terms of particle i, eight pairs at a time, summed in the list's order; r
+// holds the pass's constants (full_stress_row).
+void add_full_stress_pair_terms(FullStressRow r, const FluidParticles& F, const Reciprocals& RF, const Mat* grad_v,
                                 const PairList& L, std::int64_t i, Vec& a) {
-  FullStressRow r;
-  r.eta2 = 0.01 * M.h * M.h;
-  r.two_mu = 2.0 * M.viscous.mu;
-  r.stabilisation = M.viscous.stabilisation;
-  r.av_h = M.artificial.h;
-  r.minus_alpha_cs = -M.artificial.alpha * M.artificial.c_s;
-  r.beta = M.artificial.beta;
   r.xi = L.query_positions()[i];
   r.vi = F.v[i];
   r.rho_i = F.rho[i];
@@ -203,11 +197,12 @@ void fluid_rates_with(const Models& M, State& S, const Neighbours& N, const Scra
   auto grad_v = [&](std::int64_t k) -> const Mat& { return with_grad_v ? G[k] : zero_mat; };
   // the fluid-fluid terms eight at a time where the models have that version and the processor runs it
   const bool avx512 = has_avx512_pair_terms<PM> && X.avx512_pair_terms && full_stress_pair_terms_avx512_available();
+  const FullStressRow constants = full_stress_row(M);
   N.fluid_blocks.for_each([&](std::int64_t i) {
     const Side si{F.m[i], F.rho[i], RF.inv_rho[i], RF.p_rho[i], F.tau[i], grad_v(i), F.v[i], F.v[i]};
     Vec a = M.gravity;
     if (avx512) {
-      if constexpr (has_avx512_pair_terms<PM>) add_full_stress_pair_terms(M, F, RF, G, N.ff, i, a);
+      if constexpr (has_avx512_pair_terms<PM>) add_full_stress_pair_terms(constants, F, RF, G, N.ff, i, a);
     } else {
       N.ff.for_each(i, [&](std::uint32_t j, const Vec& xij, double, const Vec& gw) __attribute__((always_inline)) {
         if (j == static_cast<std::uint32_t>(i)) return;

@@ -15,6 +15,7 @@
 #include <cstdint>
 
 #include "core/dimension.hpp"
+#include "sim/models.hpp"
 
 namespace particula {
 
@@ -42,6 +43,18 @@ struct FullStressRow {
   Vec period = Vec::Zero();
   bool periodic = false;
 };
+
+// A row with the pass's constants of the models M, computed as the scalar terms compute them.
+inline FullStressRow full_stress_row(const Models& M) {
+  FullStressRow r;
+  r.eta2 = 0.01 * M.h * M.h;
+  r.two_mu = 2.0 * M.viscous.mu;
+  r.stabilisation = M.viscous.stabilisation;
+  r.av_h = M.artificial.h;
+  r.minus_alpha_cs = -M.artificial.alpha * M.artificial.c_s;
+  r.beta = M.artificial.beta;
+  return r;
+}
 
 // Whether this processor runs the AVX-512 version.
 bool full_stress_pair_terms_avx512_available();

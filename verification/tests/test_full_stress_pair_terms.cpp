@@ -68,13 +68,7 @@ BOOST_AUTO_TEST_CASE(eight_at_a_time_gives_the_scalar_terms_bits) {
       packed[4 * i + 2] = inv_rho[i];
       packed[4 * i + 3] = p_rho[i];
     }
-    FullStressRow r;
-    r.eta2 = 0.01 * M.h * M.h;
-    r.two_mu = 2.0 * M.viscous.mu;
-    r.stabilisation = M.viscous.stabilisation;
-    r.av_h = M.artificial.h;
-    r.minus_alpha_cs = -M.artificial.alpha * M.artificial.c_s;
-    r.beta = M.artificial.beta;
+    FullStressRow r = full_stress_row(M);
     r.x = L.neighbour_positions();
     r.v = v.data();
     r.scalars = packed.data();
