@@ -83,7 +83,7 @@ struct PairList {
 
   // The pairs of query i as arrays, for a pass that computes its pair terms several pairs at a
   // time (sim/evaluate.cpp): the neighbours j and the factors f, n of them; query_positions(),
-  // neighbour_positions() and nearest_image() give the separations as for_each() does.
+  // neighbour_positions() and period() give the separations as for_each() does.
   struct Row {
     const std::uint32_t* j;
     const double* f;
@@ -118,10 +118,9 @@ struct PairList {
     }
   }
 
- public:
   // x_ij folded into (-L/2, L/2] along the periodic directions (a pair is within the support,
   // less than L/2: the cell list refuses a shorter periodic direction).
-  [[gnu::always_inline]] Vec nearest_image(Vec d) const {
+  Vec nearest_image(Vec d) const {
     for (int a = 0; a < dim; ++a) {
       if (period_[a] == 0.0) continue;
       if (d[a] > 0.5 * period_[a]) d[a] -= period_[a];
@@ -130,7 +129,6 @@ struct PairList {
     return d;
   }
 
- private:
   // Region sizes from region_size(block): base_ and the arrays' lengths.
   template <class RegionSize>
   void plan(RegionSize&& region_size);

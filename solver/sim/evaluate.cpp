@@ -153,6 +153,13 @@ void extrapolate_stress(const FluidParticles& F, const PairList& to_fluid, Solid
 template <class PM>
 inline constexpr bool has_avx512_pair_terms = std::is_same_v<PM, PairModels<FullStressTerm<true>, true>>;
 
+// Whether this step's momentum pass takes the AVX-512 terms: the models have them, the run has not
+// turned them off and the processor runs them. size_scratch sizes their packed rows by it.
+template <class PM>
+bool uses_avx512_pair_terms(const Scratch& X) {
+  return has_avx512_pair_terms<PM> && X.avx512_pair_terms && full_stress_pair_terms_avx512_available();
+}
+
 // a += the fluid-fluid terms of particle i, eight pairs at a time, summed in the list's order; r
 // holds the pass's constants (full_stress_row).
 void add_full_stress_pair_terms(FullStressRow r, const FluidParticles& F, const Reciprocals& RF, const Mat* grad_v,
@@ -196,7 +203,7 @@ void fluid_rates_with(const Models& M, State& S, const Neighbours& N, const Scra
   const Mat* G = with_grad_v ? X.grad_v.data() : nullptr;
   auto grad_v = [&](std::int64_t k) -> const Mat& { return with_grad_v ? G[k] : zero_mat; };
   // the fluid-fluid terms eight at a time where the models have that version and the processor runs it
-  const bool avx512 = has_avx512_pair_terms<PM> && X.avx512_pair_terms && full_stress_pair_terms_avx512_available();
+  const bool avx512 = uses_avx512_pair_terms<PM>(X);
   const FullStressRow constants = full_stress_row(M);
   N.fluid_blocks.for_each([&](std::int64_t i) {
     const Side si{F.m[i], F.rho[i], RF.inv_rho[i], RF.p_rho[i], F.tau[i], grad_v(i), F.v[i], F.v[i]};
@@ -321,8 +328,7 @@ void size_scratch(const Models& M, const State& S, Scratch& X) {
   with_pair_models(M, [&](auto pm) {
     if constexpr (decltype(pm)::Viscosity::velocity_gradient) X.grad_v.resize(S.fluid.size());
     // the AVX-512 momentum terms' rows of m, rho, 1/rho, p/rho (written by set_pressure)
-    const bool packed = has_avx512_pair_terms<decltype(pm)> && X.avx512_pair_terms && full_stress_pair_terms_avx512_available();
-    X.fluid_recip.packed.resize(packed ? 4 * S.fluid.size() : 0);
+    X.fluid_recip.packed.resize(uses_avx512_pair_terms<decltype(pm)>(X) ? 4 * S.fluid.size() : 0);
   });
   X.moment.resize(S.body_particles.size());
   X.contact.assign(S.body_particles.size(), Vec::Zero());
