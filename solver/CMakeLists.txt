@@ -22,6 +22,7 @@ add_library(particula_solver STATIC
   bodies/insert_body.cpp
   physics/adami2012_walls.cpp
   physics/spring_dashpot_contact.cpp
+  physics/static_film_contact.cpp
   sim/models.cpp
   sim/evaluate.cpp
   sim/full_stress_pair_terms_avx512.cpp

@@ -123,6 +123,7 @@ struct ContactModel {
   double distance = keys::contact_distance.fallback;    // particle centres touch at distance * dx
   double restitution = keys::contact_restitution.fallback;
   double friction = keys::contact_friction.fallback;
+  bool wet_film = true;  // contact.film: the fluid's pressure through a contact (physics/static_film_contact.hpp)
 };
 
 struct OutputSpec {

@@ -20,6 +20,7 @@ inline constexpr std::array<std::string_view, 2> negative_pressure_choices{"allo
 inline constexpr std::array<std::string_view, 2> negative_probe_choices{"keep", "clip"};
 inline constexpr std::array<std::string_view, 3> initial_choices{"rest", "hydrostatic", "rigid_rotation"};
 inline constexpr std::array<std::string_view, 2> motion_choices{"fixed", "rotation"};
+inline constexpr std::array<std::string_view, 2> film_choices{"wet", "sealed"};
 inline constexpr std::array<std::string_view, 5> shape_choices{"rectangle", "circle", "annulus", "polygon", "tank"};
 inline constexpr auto density_choices = names_of(density_model_names);
 inline constexpr auto diffusion_choices = DensityDiffusionModels::names;
@@ -483,6 +484,15 @@ inline constexpr CaseKey contact_friction{.table = "contact",
                                           .meaning = "Coulomb friction coefficient",
                                           .fallback = 0.3,
                                           .range = Range::closed(0.0, 2.0)};
+inline constexpr CaseKey contact_film{.table = "contact",
+                                      .name = "film",
+                                      .type = KeyType::choice,
+                                      .meaning = "wet: the fluid's pressure reaches under a contact (a static film) "
+                                                 "and solids near each other feel each other's ghost pressure "
+                                                 "(physics/static_film_contact.hpp); sealed: the ghost-fluid coupling "
+                                                 "alone, and a contact seals as a suction cup",
+                                      .fallback_text = "wet",
+                                      .choices = film_choices};
 
 // [output]
 inline constexpr CaseKey end_time{.table = "output",
@@ -594,6 +604,7 @@ inline constexpr auto all = std::to_array<const CaseKey*>({&case_name,
                                                            &contact_distance,
                                                            &contact_restitution,
                                                            &contact_friction,
+                                                           &contact_film,
                                                            &end_time,
                                                            &interval,
                                                            &snapshots,

@@ -207,6 +207,7 @@ Case read_case(const TomlValue& root, const std::string& origin) {
     c.contact.distance = t.number(keys::contact_distance);
     c.contact.restitution = t.number(keys::contact_restitution);
     c.contact.friction = t.number(keys::contact_friction);
+    c.contact.wet_film = t.choice(keys::contact_film) == "wet";
     t.finish();
   }
   {

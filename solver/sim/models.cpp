@@ -25,6 +25,8 @@ Models make_models(const Case& c) {
     throw CaseError(c.source + ": numerics.diffusion_model: unknown model '" + c.numerics.diffusion + "'");
   m.walls = {m.eos, m.gravity, m.viscous.no_slip};
   m.contact = {c.contact.stiffness, c.contact.distance, c.contact.restitution, c.contact.friction, m.dx, m.eos.c_s, m.h};
+  m.film = {c.contact.wet_film, m.kernel, m.dx, m.eos, m.gravity, StaticFilmContact::face_shepard_sum(m.kernel, m.dx),
+            c.contact.distance};
   m.steps = {c.numerics.cfl, c.numerics.cfl_viscous, c.numerics.cfl_force, c.numerics.dt_max, c.numerics.dt_min};
   m.density_ratio_max = c.limits.density_ratio_max;
   return m;

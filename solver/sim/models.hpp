@@ -2,7 +2,7 @@
 // The models a simulation is built from, each a value built from the case's parameters: the
 // kernel, the equation of state (Tait), the physical viscosity (a model of
 // physics/viscosity_models.hpp), Monaghan's artificial viscosity, the density diffusion (a model
-// of physics/density_diffusion.hpp), the walls (Adami et al. 2012) and the contact (spring-dashpot).
+// of physics/density_diffusion.hpp), the walls (Adami et al. 2012), the contact (spring-dashpot) and the film through it.
 // Rebuilt whenever a parameter changes.
 #include <cstddef>
 
@@ -12,6 +12,7 @@
 #include "physics/density_diffusion.hpp"
 #include "physics/monaghan1992.hpp"
 #include "physics/spring_dashpot_contact.hpp"
+#include "physics/static_film_contact.hpp"
 #include "physics/tait.hpp"
 #include "physics/viscosity_models.hpp"
 
@@ -38,6 +39,7 @@ struct Models {
   std::size_t diffusion = 0;
   Adami2012Walls walls;
   SpringDashpotContact contact;
+  StaticFilmContact film;
   TimeStepRule steps;
   double density_ratio_max = 1.3;
 };

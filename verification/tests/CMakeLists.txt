@@ -17,6 +17,7 @@ set(PARTICULA_UNIT_TESTS
   test_case_keys
   test_viscosity_model
   test_full_stress_pair_terms
+  test_static_film
 )
 foreach(t ${PARTICULA_UNIT_TESTS})
   add_executable(${t} ${t}.cpp)

@@ -1,0 +1,193 @@
+#include "physics/static_film_contact.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace particula {
+
+double StaticFilmContact::face_shepard_sum(const Kernel& kernel, double dx) {
+  return std::visit(
+      [&](const auto& w) {
+        const int n = static_cast<int>(std::ceil(w.support * w.h / dx)) + 1;
+        double sum = 0.0;
+        // the solid particle at (0, -dx/2), the fluid at (i dx, (j + 1/2) dx), j >= 0
+        for (int i = -n; i <= n; ++i)
+          for (int j = 0; j <= n; ++j) sum += w.W(std::hypot(i * dx, (j + 1.0) * dx)) * dx * dx;
+        return sum;
+      },
+      kernel);
+}
+
+namespace {
+// The film contact of body b with the solid other, or nullptr.
+template <class C>
+auto* find_contact(C& contacts, std::int32_t b, std::int32_t other) {
+  for (auto& c : contacts)
+    if (c.body == b && c.other == other) return &c;
+  return static_cast<decltype(&contacts[0])>(nullptr);
+}
+}  // namespace
+
+FilmState StaticFilmContact::film_pressures(BodyParticles& B, WallParticles& Wl, const CellList& wall_cells,
+                                            const CellList& body_cells, const std::vector<double>& shepard_bodies,
+                                            const std::vector<double>& shepard_walls, Reciprocals& RB,
+                                            Reciprocals& RW) const {
+  FilmState out;
+  auto& contacts = out.contacts;
+  const std::size_t n = B.size();
+  if (!wet || n == 0) return out;
+  const double reach = support_radius(kernel);
+  const double gap = (distance + 0.5) * dx;
+  // each body's nearest pair with the walls and with each other body within its support
+  auto nearest = [&](std::int32_t b, std::int32_t other, double r) {
+    FilmContact* c = find_contact(contacts, b, other);
+    if (c == nullptr) contacts.push_back({b, other, r, Vec::Zero()});
+    else c->r_min = std::min(c->r_min, r);
+  };
+  const bool several = std::any_of(B.body.begin(), B.body.end(), [&](std::int32_t b) { return b != B.body.front(); });
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::int32_t own = B.body[k];
+    wall_cells.for_each_neighbour(B.x[k], reach, [&](std::uint32_t, const Vec&, double r) { nearest(own, -1, r); });
+    if (several)
+      body_cells.for_each_neighbour(B.x[k], reach, [&](std::uint32_t j, const Vec&, double r) {
+        if (B.body[j] != own) nearest(own, B.body[j], r);
+      });
+  }
+  if (contacts.empty()) return out;
+  // the normal of each: the mean direction, toward the body, of its nearest row of pairs; which
+  // particles take the film's pressure: those of a pair closer than the gap, and the dry ones in
+  // another solid's support; a wall particle notes the body it meets
+  auto& film_b = out.bodies;
+  auto& film_w = out.walls;
+  film_b.assign(n, 0);
+  film_w.assign(Wl.size(), 0);
+  std::vector<std::int32_t> body_of_wall(Wl.size(), -1);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::int32_t own = B.body[k];
+    const bool dry_k = shepard_bodies[k] <= 0.0;
+    auto near = [&](std::int32_t other, const Vec& xkj, double r) {
+      FilmContact* c = find_contact(contacts, own, other);
+      if (r > 0.0 && r < c->r_min + 0.5 * dx) c->normal += xkj / r;
+      if (r < gap || dry_k) film_b[k] = 1;
+    };
+    wall_cells.for_each_neighbour(B.x[k], reach, [&](std::uint32_t j, const Vec& xkj, double r) {
+      near(-1, xkj, r);
+      if (r < gap || shepard_walls[j] <= 0.0) {
+        film_w[j] = 1;
+        if (body_of_wall[j] < 0) body_of_wall[j] = own;
+      }
+    });
+    body_cells.for_each_neighbour(B.x[k], reach, [&](std::uint32_t j, const Vec& xkj, double r) {
+      if (B.body[j] != own) near(B.body[j], xkj, r);
+    });
+  }
+  for (auto& c : contacts) {
+    const double norm = c.normal.norm();
+    c.normal = norm > 0.0 ? Vec(c.normal / norm) : Vec::Zero();
+    c.normal_gap = c.r_min;
+  }
+  // the nearest row's distance along the normal
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::int32_t own = B.body[k];
+    auto along = [&](std::int32_t other, const Vec& xkj, double r) {
+      FilmContact* c = find_contact(contacts, own, other);
+      if (r < c->r_min + 0.5 * dx) c->normal_gap = std::min(c->normal_gap, xkj.dot(c->normal));
+    };
+    wall_cells.for_each_neighbour(B.x[k], reach, [&](std::uint32_t, const Vec& xkj, double r) { along(-1, xkj, r); });
+    body_cells.for_each_neighbour(B.x[k], reach, [&](std::uint32_t j, const Vec& xkj, double r) {
+      if (B.body[j] != own) along(B.body[j], xkj, r);
+    });
+  }
+  // the wetted particles outside the gaps, whose q the film continues
+  const double V = dx * dx;  // a fluid particle's volume at rest
+  std::vector<std::size_t> wetted;
+  for (std::size_t k = 0; k < n; ++k)
+    if (!film_b[k] && shepard_bodies[k] * V >= 0.5 * face_shepard) wetted.push_back(k);
+  // p = q + rho0 g . x at x, q averaged over the wetted particles of body b by 1/|x_j - x|^2
+  auto film = [&](std::int32_t b, const Vec& x, double& p) {
+    double sq = 0.0, sw = 0.0;
+    for (std::size_t j : wetted) {
+      if (B.body[j] != b) continue;
+      const double wj = 1.0 / (B.x[j] - x).squaredNorm();
+      sq += wj * (B.p[j] - eos.rho0 * gravity.dot(B.x[j]));
+      sw += wj;
+    }
+    if (sw <= 0.0) return false;
+    p = std::max(sq / sw + eos.rho0 * gravity.dot(x), eos.background);
+    return true;
+  };
+  auto set = [&](SolidParticles& s, Reciprocals& R, std::size_t k, double p) {
+    s.p[k] = p;
+    s.rho[k] = eos.density(p);
+    set_reciprocals(R, static_cast<std::int64_t>(k), s.rho[k], p);
+  };
+  for (std::size_t k = 0; k < n; ++k) {
+    double p;
+    if (film_b[k] && film(B.body[k], B.x[k], p)) set(B, RB, k, p);
+  }
+  for (std::size_t j = 0; j < Wl.size(); ++j) {
+    double p;
+    if (film_w[j] && film(body_of_wall[j], Wl.x[j], p)) set(Wl, RW, j, p);
+  }
+  return out;
+}
+
+void StaticFilmContact::add_solid_pressure_forces(BodyParticles& B, const WallParticles& Wl, const CellList& wall_cells,
+                                                  const CellList& body_cells, const FilmState& film) const {
+  const std::size_t n = B.size();
+  // no contacts: no body particle has another solid's particle in its support
+  if (!wet || n == 0 || film.contacts.empty()) return;
+  const bool flagged = !film.bodies.empty();
+  const double d0 = distance * dx;
+  std::visit(
+      [&](const auto& w) {
+        const double reach = w.support * w.h;
+        for (std::size_t k = 0; k < n; ++k) {
+          const std::int32_t own = B.body[k];
+          const bool film_k = flagged && film.bodies[k];
+          // k's nearest film partner in each contact: the walls, and the body met first
+          struct Nearest {
+            std::int32_t other = -2;
+            double r = 1e300;
+            Vec xkj = Vec::Zero();
+          } near_wall, near_body;
+          if (film_k) {
+            wall_cells.for_each_neighbour(B.x[k], reach, [&](std::uint32_t j, const Vec& xkj, double r) {
+              if (film.walls[j] && r < near_wall.r) near_wall = {-1, r, xkj};
+            });
+            body_cells.for_each_neighbour(B.x[k], reach, [&](std::uint32_t j, const Vec& xkj, double r) {
+              if (B.body[j] == own || !film.bodies[j]) return;
+              if (near_body.other == -2 || (near_body.other == B.body[j] && r < near_body.r))
+                near_body = {B.body[j], r, xkj};
+            });
+          }
+          // the shift that aligns the other solid's particles with k and closes the gap: its
+          // nearest particle straight across the contact's normal, the nearest row at the
+          // contact distance
+          auto shift = [&](const Nearest& m) -> Vec {
+            const FilmContact* c = m.other == -2 ? nullptr : find_contact(film.contacts, own, m.other);
+            if (c == nullptr || c->normal.squaredNorm() == 0.0) return Vec::Zero();
+            return m.xkj - m.xkj.dot(c->normal) * c->normal + (c->normal_gap - d0) * c->normal;
+          };
+          const Vec shift_wall = shift(near_wall), shift_body = shift(near_body);
+          const double rho_k = B.rho[k], m_k = rho_k * B.volume[k], p_rho2_k = B.p[k] / (rho_k * rho_k);
+          Vec f = Vec::Zero();
+          auto pair = [&](const SolidParticles& s, std::uint32_t j, const Vec& xkj) {
+            const double rho_j = s.rho[j];
+            f -= (m_k * rho_j * s.volume[j] * (p_rho2_k + s.p[j] / (rho_j * rho_j))) * grad_W(w, xkj, xkj.norm());
+          };
+          wall_cells.for_each_neighbour(B.x[k], reach, [&](std::uint32_t j, const Vec& xkj, double) {
+            pair(Wl, j, film_k && film.walls[j] ? Vec(xkj - shift_wall) : xkj);
+          });
+          body_cells.for_each_neighbour(B.x[k], reach, [&](std::uint32_t j, const Vec& xkj, double) {
+            if (B.body[j] == own) return;
+            const bool aligned = film_k && film.bodies[j] && B.body[j] == near_body.other;
+            pair(B, j, aligned ? Vec(xkj - shift_body) : xkj);
+          });
+          B.force[k] += f;
+        }
+      },
+      kernel);
+}
+
+}  // namespace particula

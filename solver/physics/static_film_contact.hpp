@@ -1,0 +1,92 @@
+#pragma once
+// The fluid's pressure between solids: a body near a wall or another body, and a body resting on
+// one. A body particle's support reaches past its surface into whatever lies there; where that is
+// fluid, the ghost-fluid coupling (paper, section 5) puts the fluid's pressure on it, and where it
+// is another solid's particles the coupling alone puts nothing. Those particles stand for fluid
+// too (Adami, Hu & Adams 2012: a solid particle carries the pressure the fluid around it implies),
+// so the body feels them as it feels the fluid: the symmetric pressure term of the momentum
+// equation, -m_k m_j (p_k / rho_k^2 + p_j / rho_j^2) grad_k W, with m = rho V, between each body
+// particle and every wall particle and particle of another body within its support. Without it a
+// 0.2 x 0.1 m block held 2 dx above the floor, with fluid under it, feels 18 % less buoyancy than
+// rho g A.
+//
+// Where the solids touch, the contact leaves no room for fluid between them. Water does reach
+// under a real body: the film between two rough faces in contact carries the pressure of the
+// fluid at its rim. In the static limit of Reynolds' lubrication equation (no flow along the film)
+// that pressure is hydrostatic, p = q + rho0 g . x, with the piezometric pressure q of the fluid at
+// the rims. With film = wet, the solid particles of a pair closer than (contact.distance + 1/2) dx
+// (a fluid particle squeezed in there stands for no resolved fluid) and those without fluid
+// neighbours in another solid's support take that pressure, not below the background; the fluid
+// sees it as their ghost pressure. q is the inverse-square-distance average of q = p - rho0 g . x
+// over the body's wetted particles outside those pairs (a Shepard sum of at least half a flat
+// face's), which in hydrostatics is the same everywhere and between two rims interpolates them; a
+// wall particle takes the q of the body it meets.
+//
+// The pressure terms between two such film particles are taken as if the other solid's particles
+// stood straight across the contact's normal from the body's at the contact distance: each is
+// moved by the same shift, the tangential offset of the body particle's nearest film partner plus
+// the contact's opening (the nearest row's distance along the normal less the contact distance).
+// The film's load then depends neither on how the two lattices happen to register nor on how far
+// a gap too thin for a fluid particle has opened, as the plain sums would: a block held on the
+// floor half a spacing across from the floor's particles feels 231 N/m instead of its 196 N/m,
+// and a light block lifting off loses a tenth of the film's load within an opening of dx/6 and
+// hovers there. As the fluid flows into the gap the particles it wets leave the film.
+// With film = sealed a body feels the fluid through the ghost-fluid coupling alone, as before the
+// film: no pressure between solids, none under a contact, which seals it as a suction cup.
+#include <vector>
+
+#include "core/particles.hpp"
+#include "kernels/kernels.hpp"
+#include "neighbours/cell_list.hpp"
+#include "physics/pair_terms.hpp"
+#include "physics/tait.hpp"
+
+namespace particula {
+
+// A body in film contact with the walls (other = -1) or with another body: its nearest pair of
+// particles with it, and the contact's normal (the mean direction, toward the body, of its
+// pairs within the gap).
+struct FilmContact {
+  std::int32_t body = 0, other = -1;
+  double r_min = 0.0;
+  Vec normal = Vec::Zero();
+  double normal_gap = 0.0;  // the nearest row of pairs' least distance along the normal
+};
+
+// A step's film: the contacts, and which body and wall particles take the film's pressure.
+struct FilmState {
+  std::vector<FilmContact> contacts;
+  std::vector<unsigned char> bodies, walls;  // empty: none
+};
+
+struct StaticFilmContact {
+  bool wet = true;  // contact.film: "wet" or "sealed"
+  Kernel kernel = WendlandC2(1.0);
+  double dx = 0.0;
+  TaitEOS eos{1000.0, 10.0, 7.0};
+  Vec gravity = Vec::Zero();
+  double face_shepard = 0.0;  // sum_f W V_f at a flat wetted face's particle (face_shepard_sum)
+
+  // sum_f W V_f at a solid particle dx/2 inside a flat face, with the fluid on the lattice of
+  // spacing dx from the face on (the scene's arrangement).
+  static double face_shepard_sum(const Kernel& kernel, double dx);
+
+  double distance = 1.0;      // contact.distance [dx]: the film's gap is (distance + 1) dx
+
+  // With film = wet, the film's pressure (with density and reciprocals) for the solid particles
+  // of a contact and for those without fluid neighbours in another solid's support, from the
+  // ghost states and the Shepard sums sum_f W of the bodies and the walls. Serial.
+  // Returns the contacts and the particles that took the film's pressure.
+  FilmState film_pressures(BodyParticles& B, WallParticles& walls, const CellList& wall_cells,
+                                          const CellList& body_cells, const std::vector<double>& shepard_bodies,
+                                          const std::vector<double>& shepard_walls, Reciprocals& body_recip,
+                                          Reciprocals& wall_recip) const;
+
+  // With film = wet, adds to every body particle's force the pressure terms with the wall
+  // particles and the other bodies' particles in its support (wall_cells, body_cells), those
+  // between film particles aligned across the contact. Serial; bodies are small.
+  void add_solid_pressure_forces(BodyParticles& B, const WallParticles& walls, const CellList& wall_cells,
+                                 const CellList& body_cells, const FilmState& film) const;
+};
+
+}  // namespace particula

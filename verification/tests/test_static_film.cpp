@@ -1,0 +1,89 @@
+// The fluid's pressure through a contact (physics/static_film_contact.hpp): a 0.2 x 0.1 m block
+// held on the floor of 0.52 m of water feels the buoyancy rho g A (Archimedes: the water reaches
+// under it through the film) with contact.film = "wet", and with "sealed" (the coupling alone, no
+// pressure between solids) only the load of the water above it, rho g (H - h) B downward. Held 2 dx above the floor, with water under it, it
+// feels rho g A through the fluid and the solid pairs across the gap. The 2 % is the level the
+// project set for a body at rest on the floor (reference/README.md); the 5 % for a block across
+// the floor's lattice is the level asked of the film before it was built (docs/verification.md).
+#define BOOST_TEST_MODULE static_film
+#include <boost/test/unit_test.hpp>
+
+#include <cmath>
+#include <string>
+
+#include "case/case_parser.hpp"
+#include "run/start.hpp"
+#include "sim/simulation.hpp"
+
+using namespace particula;
+
+namespace {
+constexpr double rho = 1000.0, g = 9.81, H = 0.52, width = 0.2, height = 0.1;
+
+// The block's fluid force after a number of steps, with its lower-left corner at (x0, y0).
+Vec held_block_force(double x0, double y0, const std::string& film, int steps = 100) {
+  const std::string text = R"(
+[fluid]
+rho0 = 1000.0
+sound_speed = 25.0
+mu = 1.0e-3
+[numerics]
+dx = 0.02
+h_over_dx = 2.0
+kernel = "wendland_c2"
+density = "continuity"
+viscosity = "full_stress"
+artificial_alpha = 0.05
+[[fluid_region]]
+lo = [0.0, 0.0]
+hi = [1.0, 0.52]
+initial = "hydrostatic"
+surface = 0.52
+[[wall]]
+shape = "tank"
+lo = [0.0, 0.0]
+hi = [1.0, 1.0]
+[[body]]
+name = "block"
+lo = [)" + std::to_string(x0) + ", " + std::to_string(y0) + R"(]
+hi = [)" + std::to_string(x0 + width) + ", " + std::to_string(y0 + height) + R"(]
+density = 2000.0
+fixed = true
+[contact]
+film = ")" + film + R"("
+[output]
+end_time = 1.0
+)";
+  Simulation sim = start_simulation(parse_case(text, "held_block"));
+  for (int k = 0; k < steps; ++k) sim.step();
+  return sim.state().bodies.at(0).fluid_force;
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(wet_film_carries_the_buoyancy) {
+  const double buoyancy = rho * g * width * height;
+  const Vec f = held_block_force(0.4, 0.0, "wet");
+  BOOST_TEST(std::abs(f.y() - buoyancy) < 0.02 * buoyancy, "fluid force " << f.y() << " N/m, rho g A " << buoyancy);
+  BOOST_TEST(std::abs(f.x()) < 0.02 * buoyancy);
+}
+
+BOOST_AUTO_TEST_CASE(sealed_contact_carries_the_water_above) {
+  const double load = -rho * g * (H - height) * width;
+  const Vec f = held_block_force(0.4, 0.0, "sealed");
+  BOOST_TEST(std::abs(f.y() - load) < 0.02 * std::abs(load), "fluid force " << f.y() << " N/m, sealed " << load);
+}
+
+BOOST_AUTO_TEST_CASE(wet_film_across_the_lattice) {
+  // the block a quarter spacing along the floor from its particles, as the run starts (its side
+  // faces are then off the fluid's lattice, and the flow that fills the gaps moves the water)
+  const double buoyancy = rho * g * width * height;
+  const Vec f = held_block_force(0.405, 0.0, "wet", 0);
+  BOOST_TEST(std::abs(f.y() - buoyancy) < 0.05 * buoyancy, "fluid force " << f.y() << " N/m, rho g A " << buoyancy);
+}
+
+BOOST_AUTO_TEST_CASE(water_under_a_block_near_the_floor) {
+  // 2 dx of water under the block: fluid and solid pairs across the gap, no film
+  const double buoyancy = rho * g * width * height;
+  const Vec f = held_block_force(0.4, 0.04, "wet");
+  BOOST_TEST(std::abs(f.y() - buoyancy) < 0.02 * buoyancy, "fluid force " << f.y() << " N/m, rho g A " << buoyancy);
+}
