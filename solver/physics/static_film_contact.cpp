@@ -32,11 +32,24 @@ FilmState StaticFilmContact::film_pressures(BodyParticles& B, WallParticles& Wl,
                                             const CellList& body_cells, const std::vector<double>& shepard_bodies,
                                             const std::vector<double>& shepard_walls, Reciprocals& RB,
                                             Reciprocals& RW) const {
+  return std::visit(
+      [&](const auto& kernel_) {
+        return film_pressures_with(kernel_, B, Wl, wall_cells, body_cells, shepard_bodies, shepard_walls, RB, RW);
+      },
+      kernel);
+}
+
+template <class K>
+FilmState StaticFilmContact::film_pressures_with(const K& kernel_, BodyParticles& B, WallParticles& Wl,
+                                                 const CellList& wall_cells, const CellList& body_cells,
+                                                 const std::vector<double>& shepard_bodies,
+                                                 const std::vector<double>& shepard_walls, Reciprocals& RB,
+                                                 Reciprocals& RW) const {
   FilmState out;
   auto& contacts = out.contacts;
   const std::size_t n = B.size();
   if (!wet || n == 0) return out;
-  const double reach = support_radius(kernel);
+  const double reach = kernel_.support * kernel_.h;
   const double gap = (distance + 0.5) * dx;
   // each body's nearest pair with the walls and with each other body within its support
   auto nearest = [&](std::int32_t b, std::int32_t other, double r) {
@@ -54,9 +67,10 @@ FilmState StaticFilmContact::film_pressures(BodyParticles& B, WallParticles& Wl,
       });
   }
   if (contacts.empty()) return out;
-  // the normal of each: the mean direction, toward the body, of its nearest row of pairs; which
-  // particles take the film's pressure: those of a pair closer than the gap, and the dry ones in
-  // another solid's support; a wall particle notes the body it meets
+  // the normal of each: - sum grad_k W over its pairs, toward the body (the tangential parts of a
+  // flat face's rows cancel whatever the lattices' registration); which particles take the film's
+  // pressure: those of a pair closer than the gap, and the dry ones in another solid's support; a
+  // wall particle notes the body it meets
   auto& film_b = out.bodies;
   auto& film_w = out.walls;
   film_b.assign(n, 0);
@@ -67,7 +81,7 @@ FilmState StaticFilmContact::film_pressures(BodyParticles& B, WallParticles& Wl,
     const bool dry_k = shepard_bodies[k] <= 0.0;
     auto near = [&](std::int32_t other, const Vec& xkj, double r) {
       FilmContact* c = find_contact(contacts, own, other);
-      if (r > 0.0 && r < c->r_min + 0.5 * dx) c->normal += xkj / r;
+      c->normal -= grad_W(kernel_, xkj, r);
       if (r < gap || dry_k) film_b[k] = 1;
     };
     wall_cells.for_each_neighbour(B.x[k], reach, [&](std::uint32_t j, const Vec& xkj, double r) {
@@ -86,12 +100,12 @@ FilmState StaticFilmContact::film_pressures(BodyParticles& B, WallParticles& Wl,
     c.normal = norm > 0.0 ? Vec(c.normal / norm) : Vec::Zero();
     c.normal_gap = c.r_min;
   }
-  // the nearest row's distance along the normal
+  // the opening: the least distance along the normal between the two solids' particles
   for (std::size_t k = 0; k < n; ++k) {
     const std::int32_t own = B.body[k];
-    auto along = [&](std::int32_t other, const Vec& xkj, double r) {
+    auto along = [&](std::int32_t other, const Vec& xkj, double) {
       FilmContact* c = find_contact(contacts, own, other);
-      if (r < c->r_min + 0.5 * dx) c->normal_gap = std::min(c->normal_gap, xkj.dot(c->normal));
+      c->normal_gap = std::min(c->normal_gap, xkj.dot(c->normal));
     };
     wall_cells.for_each_neighbour(B.x[k], reach, [&](std::uint32_t, const Vec& xkj, double r) { along(-1, xkj, r); });
     body_cells.for_each_neighbour(B.x[k], reach, [&](std::uint32_t j, const Vec& xkj, double r) {
@@ -108,7 +122,7 @@ FilmState StaticFilmContact::film_pressures(BodyParticles& B, WallParticles& Wl,
     double sq = 0.0, sw = 0.0;
     for (std::size_t j : wetted) {
       if (B.body[j] != b) continue;
-      const double wj = 1.0 / (B.x[j] - x).squaredNorm();
+      const double wj = 1.0 / std::max(wall_cells.domain().separation(B.x[j], x).squaredNorm(), 1e-12 * dx * dx);
       sq += wj * (B.p[j] - eos.rho0 * gravity.dot(B.x[j]));
       sw += wj;
     }
@@ -137,39 +151,23 @@ void StaticFilmContact::add_solid_pressure_forces(BodyParticles& B, const WallPa
   const std::size_t n = B.size();
   // no contacts: no body particle has another solid's particle in its support
   if (!wet || n == 0 || film.contacts.empty()) return;
-  const bool flagged = !film.bodies.empty();
   const double d0 = distance * dx;
+  const double gap = (distance + 0.5) * dx;
+  // the shift that closes a film contact's opening: the other solid's particles moved toward the
+  // body along the normal until the two faces are at the contact distance; none for a contact
+  // open wide enough to hold fluid, or pressed closer than the contact distance
+  auto closing = [&](std::int32_t b, std::int32_t other) -> Vec {
+    const FilmContact* c = find_contact(film.contacts, b, other);
+    if (c == nullptr || c->normal.squaredNorm() == 0.0 || c->normal_gap >= gap || c->normal_gap <= d0)
+      return Vec::Zero();
+    return (c->normal_gap - d0) * c->normal;
+  };
   std::visit(
       [&](const auto& w) {
         const double reach = w.support * w.h;
         for (std::size_t k = 0; k < n; ++k) {
           const std::int32_t own = B.body[k];
-          const bool film_k = flagged && film.bodies[k];
-          // k's nearest film partner in each contact: the walls, and the body met first
-          struct Nearest {
-            std::int32_t other = -2;
-            double r = 1e300;
-            Vec xkj = Vec::Zero();
-          } near_wall, near_body;
-          if (film_k) {
-            wall_cells.for_each_neighbour(B.x[k], reach, [&](std::uint32_t j, const Vec& xkj, double r) {
-              if (film.walls[j] && r < near_wall.r) near_wall = {-1, r, xkj};
-            });
-            body_cells.for_each_neighbour(B.x[k], reach, [&](std::uint32_t j, const Vec& xkj, double r) {
-              if (B.body[j] == own || !film.bodies[j]) return;
-              if (near_body.other == -2 || (near_body.other == B.body[j] && r < near_body.r))
-                near_body = {B.body[j], r, xkj};
-            });
-          }
-          // the shift that aligns the other solid's particles with k and closes the gap: its
-          // nearest particle straight across the contact's normal, the nearest row at the
-          // contact distance
-          auto shift = [&](const Nearest& m) -> Vec {
-            const FilmContact* c = m.other == -2 ? nullptr : find_contact(film.contacts, own, m.other);
-            if (c == nullptr || c->normal.squaredNorm() == 0.0) return Vec::Zero();
-            return m.xkj - m.xkj.dot(c->normal) * c->normal + (c->normal_gap - d0) * c->normal;
-          };
-          const Vec shift_wall = shift(near_wall), shift_body = shift(near_body);
+          const Vec shift_walls = closing(own, -1);
           const double rho_k = B.rho[k], m_k = rho_k * B.volume[k], p_rho2_k = B.p[k] / (rho_k * rho_k);
           Vec f = Vec::Zero();
           auto pair = [&](const SolidParticles& s, std::uint32_t j, const Vec& xkj) {
@@ -177,12 +175,10 @@ void StaticFilmContact::add_solid_pressure_forces(BodyParticles& B, const WallPa
             f -= (m_k * rho_j * s.volume[j] * (p_rho2_k + s.p[j] / (rho_j * rho_j))) * grad_W(w, xkj, xkj.norm());
           };
           wall_cells.for_each_neighbour(B.x[k], reach, [&](std::uint32_t j, const Vec& xkj, double) {
-            pair(Wl, j, film_k && film.walls[j] ? Vec(xkj - shift_wall) : xkj);
+            pair(Wl, j, Vec(xkj - shift_walls));
           });
           body_cells.for_each_neighbour(B.x[k], reach, [&](std::uint32_t j, const Vec& xkj, double) {
-            if (B.body[j] == own) return;
-            const bool aligned = film_k && film.bodies[j] && B.body[j] == near_body.other;
-            pair(B, j, aligned ? Vec(xkj - shift_body) : xkj);
+            if (B.body[j] != own) pair(B, j, Vec(xkj - closing(own, B.body[j])));
           });
           B.force[k] += f;
         }

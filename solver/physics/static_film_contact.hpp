@@ -17,20 +17,25 @@
 // the rims. With film = wet, the solid particles of a pair closer than (contact.distance + 1/2) dx
 // (a fluid particle squeezed in there stands for no resolved fluid) and those without fluid
 // neighbours in another solid's support take that pressure, not below the background; the fluid
-// sees it as their ghost pressure. q is the inverse-square-distance average of q = p - rho0 g . x
+// sees it as their ghost pressure. (Keeping a squeezed particle's own ghost pressure where it is
+// the higher was tried: the resting body's contact load then read 6.0-9.2 % from its apparent
+// weight, against 3.8-6.9 %.) q is the inverse-square-distance average of q = p - rho0 g . x
 // over the body's wetted particles outside those pairs (a Shepard sum of at least half a flat
 // face's), which in hydrostatics is the same everywhere and between two rims interpolates them; a
-// wall particle takes the q of the body it meets.
+// wall particle takes the q of the body it meets. The film is static: it continues with gravity
+// alone, where the ghost states take the solid's own acceleration too.
 //
-// The pressure terms between two such film particles are taken as if the other solid's particles
-// stood straight across the contact's normal from the body's at the contact distance: each is
-// moved by the same shift, the tangential offset of the body particle's nearest film partner plus
-// the contact's opening (the nearest row's distance along the normal less the contact distance).
-// The film's load then depends neither on how the two lattices happen to register nor on how far
-// a gap too thin for a fluid particle has opened, as the plain sums would: a block held on the
-// floor half a spacing across from the floor's particles feels 231 N/m instead of its 196 N/m,
-// and a light block lifting off loses a tenth of the film's load within an opening of dx/6 and
-// hovers there. As the fluid flows into the gap the particles it wets leave the film.
+// A body is in film contact with the walls or another body while its opening from them (the
+// least distance along the contact's normal, -sum grad_k W over their pairs, between its
+// particles and theirs) lies between the contact distance and (contact.distance + 1/2) dx: a gap
+// too thin for a fluid particle. The pressure terms across a film contact are then taken with the
+// other solid's particles moved along the normal to close that opening: the film's load does not
+// depend on how far such a gap has opened, as the plain sums would (a light block lifting off
+// loses a tenth of the film's load within an opening of dx/6, and hovers there). The plain sums do
+// not depend on how the two lattices register: a block held on the floor an eighth, a quarter
+// and half a spacing across the floor's lattice feels 196.6-196.7 N/m. As the fluid flows into a
+// widening gap the particles it wets leave the film. All walls count as one solid: a body
+// touching the floor and a side wall at once gets one normal between the two.
 // With film = sealed a body feels the fluid through the ghost-fluid coupling alone, as before the
 // film: no pressure between solids, none under a contact, which seals it as a suction cup.
 #include <vector>
@@ -43,14 +48,13 @@
 
 namespace particula {
 
-// A body in film contact with the walls (other = -1) or with another body: its nearest pair of
-// particles with it, and the contact's normal (the mean direction, toward the body, of its
-// pairs within the gap).
+// A body's particles within a support of the walls (other = -1) or of another body: the nearest
+// pair's distance, the contact's normal toward the body, and the opening along it.
 struct FilmContact {
   std::int32_t body = 0, other = -1;
   double r_min = 0.0;
   Vec normal = Vec::Zero();
-  double normal_gap = 0.0;  // the nearest row of pairs' least distance along the normal
+  double normal_gap = 0.0;  // the opening: the pairs' least distance along the normal
 };
 
 // A step's film: the contacts, and which body and wall particles take the film's pressure.
@@ -71,20 +75,26 @@ struct StaticFilmContact {
   // spacing dx from the face on (the scene's arrangement).
   static double face_shepard_sum(const Kernel& kernel, double dx);
 
-  double distance = 1.0;      // contact.distance [dx]: the film's gap is (distance + 1) dx
+  double distance = 1.0;      // contact.distance [dx]: a film's gap is narrower than (distance + 1/2) dx
 
   // With film = wet, the film's pressure (with density and reciprocals) for the solid particles
   // of a contact and for those without fluid neighbours in another solid's support, from the
-  // ghost states and the Shepard sums sum_f W of the bodies and the walls. Serial.
+  // ghost states and the Shepard sums sum_f W of the bodies and the walls. Serial: its cost is
+  // the film's particles times the body's wetted ones.
   // Returns the contacts and the particles that took the film's pressure.
   FilmState film_pressures(BodyParticles& B, WallParticles& walls, const CellList& wall_cells,
                                           const CellList& body_cells, const std::vector<double>& shepard_bodies,
                                           const std::vector<double>& shepard_walls, Reciprocals& body_recip,
                                           Reciprocals& wall_recip) const;
+  template <class K>
+  FilmState film_pressures_with(const K& kernel, BodyParticles& B, WallParticles& walls, const CellList& wall_cells,
+                                const CellList& body_cells, const std::vector<double>& shepard_bodies,
+                                const std::vector<double>& shepard_walls, Reciprocals& body_recip,
+                                Reciprocals& wall_recip) const;
 
   // With film = wet, adds to every body particle's force the pressure terms with the wall
-  // particles and the other bodies' particles in its support (wall_cells, body_cells), those
-  // between film particles aligned across the contact. Serial; bodies are small.
+  // particles and the other bodies' particles in its support (wall_cells, body_cells), across a
+  // film contact with its opening closed. Serial.
   void add_solid_pressure_forces(BodyParticles& B, const WallParticles& walls, const CellList& wall_cells,
                                  const CellList& body_cells, const FilmState& film) const;
 };

@@ -87,3 +87,63 @@ BOOST_AUTO_TEST_CASE(water_under_a_block_near_the_floor) {
   const Vec f = held_block_force(0.4, 0.04, "wet");
   BOOST_TEST(std::abs(f.y() - buoyancy) < 0.02 * buoyancy, "fluid force " << f.y() << " N/m, rho g A " << buoyancy);
 }
+
+BOOST_AUTO_TEST_CASE(wet_film_whatever_the_registration) {
+  // the block an eighth and half a spacing along the floor from its particles, as the run starts
+  const double buoyancy = rho * g * width * height;
+  for (const double offset : {0.0025, 0.01}) {
+    const Vec f = held_block_force(0.4 + offset, 0.0, "wet", 0);
+    BOOST_TEST_CONTEXT("offset " << offset) {
+      BOOST_TEST(std::abs(f.y() - buoyancy) < 0.02 * buoyancy, "fluid force " << f.y() << " N/m, rho g A " << buoyancy);
+    }
+  }
+  // half a spacing across, the two floor particles under each face particle are as near: no side force
+  BOOST_TEST(std::abs(held_block_force(0.41, 0.0, "wet", 0).x()) < 1e-6 * buoyancy);
+}
+
+BOOST_AUTO_TEST_CASE(light_block_lifts_off_the_floor) {
+  // A block of density 800 (48 x 24 mm) released on the floor of water 52 mm deep, dx = 4 mm: it
+  // must lift off and rise past 2 dx in 0.4 s (light_body_on_floor's set-up at its coarse level;
+  // its centre is 3.7 dx up there). With the sealed contact it stays down; without the film's
+  // closed opening it hovers under 1 dx.
+  auto lift = [](const std::string& film) {
+    const std::string text = R"(
+[fluid]
+rho0 = 1000.0
+sound_speed = 7.2
+mu = 1.0e-3
+[numerics]
+dx = 0.004
+h_over_dx = 2.0
+kernel = "wendland_c2"
+density = "continuity"
+viscosity = "full_stress"
+artificial_alpha = 0.05
+[[fluid_region]]
+lo = [0.0, 0.0]
+hi = [0.14, 0.052]
+initial = "hydrostatic"
+surface = 0.052
+[[wall]]
+shape = "tank"
+lo = [0.0, 0.0]
+hi = [0.14, 0.1]
+[[body]]
+name = "block"
+lo = [0.046, 0.0]
+hi = [0.094, 0.024]
+density = 800.0
+[contact]
+film = ")" + film + R"("
+[output]
+end_time = 0.4
+)";
+    Simulation sim = start_simulation(parse_case(text, "light_block"));
+    const double y0 = sim.state().bodies.at(0).X.y();
+    while (sim.state().time < 0.4) sim.step();
+    return (sim.state().bodies.at(0).X.y() - y0) / 0.004;
+  };
+  const double wet = lift("wet"), sealed = lift("sealed");
+  BOOST_TEST(wet > 2.0, "lift " << wet << " dx");
+  BOOST_TEST(sealed < 0.1, "lift " << sealed << " dx with the sealed contact");
+}
