@@ -28,7 +28,7 @@ auto* find_contact(C& contacts, std::int32_t b, std::int32_t other) {
 }
 }  // namespace
 
-FilmState StaticFilmContact::film_pressures(BodyParticles& B, WallParticles& Wl, const CellList& wall_cells,
+std::vector<FilmContact> StaticFilmContact::film_pressures(BodyParticles& B, WallParticles& Wl, const CellList& wall_cells,
                                             const CellList& body_cells, const std::vector<double>& shepard_bodies,
                                             const std::vector<double>& shepard_walls, Reciprocals& RB,
                                             Reciprocals& RW) const {
@@ -40,47 +40,33 @@ FilmState StaticFilmContact::film_pressures(BodyParticles& B, WallParticles& Wl,
 }
 
 template <class K>
-FilmState StaticFilmContact::film_pressures_with(const K& kernel_, BodyParticles& B, WallParticles& Wl,
+std::vector<FilmContact> StaticFilmContact::film_pressures_with(const K& kernel_, BodyParticles& B, WallParticles& Wl,
                                                  const CellList& wall_cells, const CellList& body_cells,
                                                  const std::vector<double>& shepard_bodies,
                                                  const std::vector<double>& shepard_walls, Reciprocals& RB,
                                                  Reciprocals& RW) const {
-  FilmState out;
-  auto& contacts = out.contacts;
+  std::vector<FilmContact> contacts;
   const std::size_t n = B.size();
-  if (!wet || n == 0) return out;
+  if (!wet || n == 0) return contacts;
   const double reach = kernel_.support * kernel_.h;
   const double gap = (distance + 0.5) * dx;
-  // each body's nearest pair with the walls and with each other body within its support
-  auto nearest = [&](std::int32_t b, std::int32_t other, double r) {
-    FilmContact* c = find_contact(contacts, b, other);
-    if (c == nullptr) contacts.push_back({b, other, r, Vec::Zero()});
-    else c->r_min = std::min(c->r_min, r);
-  };
-  const bool several = std::any_of(B.body.begin(), B.body.end(), [&](std::int32_t b) { return b != B.body.front(); });
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::int32_t own = B.body[k];
-    wall_cells.for_each_neighbour(B.x[k], reach, [&](std::uint32_t, const Vec&, double r) { nearest(own, -1, r); });
-    if (several)
-      body_cells.for_each_neighbour(B.x[k], reach, [&](std::uint32_t j, const Vec&, double r) {
-        if (B.body[j] != own) nearest(own, B.body[j], r);
-      });
-  }
-  if (contacts.empty()) return out;
-  // the normal of each: - sum grad_k W over its pairs, toward the body (the tangential parts of a
-  // flat face's rows cancel whatever the lattices' registration); which particles take the film's
+  // each body's contacts with the walls and with each other body within its support, and their
+  // normals: - sum grad_k W over the pairs, toward the body (the tangential parts of a flat
+  // face's rows cancel whatever the lattices' registration); which particles take the film's
   // pressure: those of a pair closer than the gap, and the dry ones in another solid's support; a
   // wall particle notes the body it meets
-  auto& film_b = out.bodies;
-  auto& film_w = out.walls;
-  film_b.assign(n, 0);
-  film_w.assign(Wl.size(), 0);
+  std::vector<unsigned char> film_b(n, 0), film_w(Wl.size(), 0);
   std::vector<std::int32_t> body_of_wall(Wl.size(), -1);
+  const bool several = std::any_of(B.body.begin(), B.body.end(), [&](std::int32_t b) { return b != B.body.front(); });
   for (std::size_t k = 0; k < n; ++k) {
     const std::int32_t own = B.body[k];
     const bool dry_k = shepard_bodies[k] <= 0.0;
     auto near = [&](std::int32_t other, const Vec& xkj, double r) {
       FilmContact* c = find_contact(contacts, own, other);
+      if (c == nullptr) {
+        contacts.push_back({own, other});
+        c = &contacts.back();
+      }
       c->normal -= grad_W(kernel_, xkj, r);
       if (r < gap || dry_k) film_b[k] = 1;
     };
@@ -91,14 +77,15 @@ FilmState StaticFilmContact::film_pressures_with(const K& kernel_, BodyParticles
         if (body_of_wall[j] < 0) body_of_wall[j] = own;
       }
     });
-    body_cells.for_each_neighbour(B.x[k], reach, [&](std::uint32_t j, const Vec& xkj, double r) {
-      if (B.body[j] != own) near(B.body[j], xkj, r);
-    });
+    if (several)
+      body_cells.for_each_neighbour(B.x[k], reach, [&](std::uint32_t j, const Vec& xkj, double r) {
+        if (B.body[j] != own) near(B.body[j], xkj, r);
+      });
   }
+  if (contacts.empty()) return contacts;
   for (auto& c : contacts) {
     const double norm = c.normal.norm();
     c.normal = norm > 0.0 ? Vec(c.normal / norm) : Vec::Zero();
-    c.normal_gap = c.r_min;
   }
   // the opening: the least distance along the normal between the two solids' particles
   for (std::size_t k = 0; k < n; ++k) {
@@ -108,9 +95,10 @@ FilmState StaticFilmContact::film_pressures_with(const K& kernel_, BodyParticles
       c->normal_gap = std::min(c->normal_gap, xkj.dot(c->normal));
     };
     wall_cells.for_each_neighbour(B.x[k], reach, [&](std::uint32_t, const Vec& xkj, double r) { along(-1, xkj, r); });
-    body_cells.for_each_neighbour(B.x[k], reach, [&](std::uint32_t j, const Vec& xkj, double r) {
-      if (B.body[j] != own) along(B.body[j], xkj, r);
-    });
+    if (several)
+      body_cells.for_each_neighbour(B.x[k], reach, [&](std::uint32_t j, const Vec& xkj, double r) {
+        if (B.body[j] != own) along(B.body[j], xkj, r);
+      });
   }
   // the wetted particles outside the gaps, whose q the film continues
   const double V = dx * dx;  // a fluid particle's volume at rest
@@ -143,21 +131,22 @@ FilmState StaticFilmContact::film_pressures_with(const K& kernel_, BodyParticles
     double p;
     if (film_w[j] && film(body_of_wall[j], Wl.x[j], p)) set(Wl, RW, j, p);
   }
-  return out;
+  return contacts;
 }
 
 void StaticFilmContact::add_solid_pressure_forces(BodyParticles& B, const WallParticles& Wl, const CellList& wall_cells,
-                                                  const CellList& body_cells, const FilmState& film) const {
+                                                  const CellList& body_cells,
+                                                  const std::vector<FilmContact>& contacts) const {
   const std::size_t n = B.size();
   // no contacts: no body particle has another solid's particle in its support
-  if (!wet || n == 0 || film.contacts.empty()) return;
+  if (!wet || n == 0 || contacts.empty()) return;
   const double d0 = distance * dx;
   const double gap = (distance + 0.5) * dx;
   // the shift that closes a film contact's opening: the other solid's particles moved toward the
   // body along the normal until the two faces are at the contact distance; none for a contact
   // open wide enough to hold fluid, or pressed closer than the contact distance
   auto closing = [&](std::int32_t b, std::int32_t other) -> Vec {
-    const FilmContact* c = find_contact(film.contacts, b, other);
+    const FilmContact* c = find_contact(contacts, b, other);
     if (c == nullptr || c->normal.squaredNorm() == 0.0 || c->normal_gap >= gap || c->normal_gap <= d0)
       return Vec::Zero();
     return (c->normal_gap - d0) * c->normal;

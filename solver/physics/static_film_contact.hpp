@@ -38,6 +38,7 @@
 // touching the floor and a side wall at once gets one normal between the two.
 // With film = sealed a body feels the fluid through the ghost-fluid coupling alone, as before the
 // film: no pressure between solids, none under a contact, which seals it as a suction cup.
+#include <limits>
 #include <vector>
 
 #include "core/particles.hpp"
@@ -48,20 +49,14 @@
 
 namespace particula {
 
-// A body's particles within a support of the walls (other = -1) or of another body: the nearest
-// pair's distance, the contact's normal toward the body, and the opening along it.
+// A body's particles within a support of the walls (other = -1) or of another body: the
+// contact's normal toward the body, and the opening along it.
 struct FilmContact {
   std::int32_t body = 0, other = -1;
-  double r_min = 0.0;
   Vec normal = Vec::Zero();
-  double normal_gap = 0.0;  // the opening: the pairs' least distance along the normal
+  double normal_gap = std::numeric_limits<double>::infinity();  // the pairs' least distance along the normal
 };
 
-// A step's film: the contacts, and which body and wall particles take the film's pressure.
-struct FilmState {
-  std::vector<FilmContact> contacts;
-  std::vector<unsigned char> bodies, walls;  // empty: none
-};
 
 struct StaticFilmContact {
   bool wet = true;  // contact.film: "wet" or "sealed"
@@ -81,13 +76,13 @@ struct StaticFilmContact {
   // of a contact and for those without fluid neighbours in another solid's support, from the
   // ghost states and the Shepard sums sum_f W of the bodies and the walls. Serial: its cost is
   // the film's particles times the body's wetted ones.
-  // Returns the contacts and the particles that took the film's pressure.
-  FilmState film_pressures(BodyParticles& B, WallParticles& walls, const CellList& wall_cells,
+  // Returns the contacts.
+  std::vector<FilmContact> film_pressures(BodyParticles& B, WallParticles& walls, const CellList& wall_cells,
                                           const CellList& body_cells, const std::vector<double>& shepard_bodies,
                                           const std::vector<double>& shepard_walls, Reciprocals& body_recip,
                                           Reciprocals& wall_recip) const;
   template <class K>
-  FilmState film_pressures_with(const K& kernel, BodyParticles& B, WallParticles& walls, const CellList& wall_cells,
+  std::vector<FilmContact> film_pressures_with(const K& kernel, BodyParticles& B, WallParticles& walls, const CellList& wall_cells,
                                 const CellList& body_cells, const std::vector<double>& shepard_bodies,
                                 const std::vector<double>& shepard_walls, Reciprocals& body_recip,
                                 Reciprocals& wall_recip) const;
@@ -96,7 +91,8 @@ struct StaticFilmContact {
   // particles and the other bodies' particles in its support (wall_cells, body_cells), across a
   // film contact with its opening closed. Serial.
   void add_solid_pressure_forces(BodyParticles& B, const WallParticles& walls, const CellList& wall_cells,
-                                 const CellList& body_cells, const FilmState& film) const;
+                                 const CellList& body_cells,
+                                 const std::vector<FilmContact>& contacts) const;
 };
 
 }  // namespace particula

@@ -375,8 +375,8 @@ void evaluate_passes(const Models& M, State& S, Neighbours& N, Scratch& X, doubl
 #pragma omp barrier
     // the film's pressure in the contacts (one thread; the single's barrier ends it)
 #pragma omp single
-    X.film = M.film.film_pressures(S.body_particles, S.walls, N.walls, N.bodies, X.shepard_bodies, X.shepard_walls,
-                          X.body_recip, X.wall_recip);
+    X.film_contacts = M.film.film_pressures(S.body_particles, S.walls, N.walls, N.bodies, X.shepard_bodies,
+                                            X.shepard_walls, X.body_recip, X.wall_recip);
     if (stress_pass) {
       with_pair_models(M, [&](auto pm) { fluid_stress<typename decltype(pm)::Viscosity>(M, S, N, X); });
 #pragma omp barrier
@@ -389,7 +389,7 @@ void evaluate_passes(const Models& M, State& S, Neighbours& N, Scratch& X, doubl
     body_particle_forces(M, S, N, X);
     M.contact.forces(S.body_particles, S.walls, N.walls, N.bodies, X.contact);
   }
-  M.film.add_solid_pressure_forces(S.body_particles, S.walls, N.walls, N.bodies, X.film);
+  M.film.add_solid_pressure_forces(S.body_particles, S.walls, N.walls, N.bodies, X.film_contacts);
   for (auto& b : S.bodies) {
     gather_body_load(b, S.body_particles, X.contact, X.moment);
     if (b.fixed) {

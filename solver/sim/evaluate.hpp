@@ -33,7 +33,7 @@ struct Scratch {
   std::vector<Vec> contact;    // contact force per body particle [N/m]
   std::vector<double> moment;  // per body particle: sum over its fluid pairs of (x_f - x_k) x f [N]
   std::vector<double> shepard_walls, shepard_bodies;  // sum of W over fluid neighbours
-  FilmState film;                                     // this step's (physics/static_film_contact.hpp)
+  std::vector<FilmContact> film_contacts;             // this step's (physics/static_film_contact.hpp)
   std::vector<Mat> grad_v;     // renormalised velocity gradient per fluid particle (particle-scale stabilisation)
   Reciprocals fluid_recip, wall_recip, body_recip;
   FluidParticles reorder;      // the buffers for sorting the fluid by cell (core/particle_fields.hpp)

@@ -2,7 +2,8 @@
 // The models a simulation is built from, each a value built from the case's parameters: the
 // kernel, the equation of state (Tait), the physical viscosity (a model of
 // physics/viscosity_models.hpp), Monaghan's artificial viscosity, the density diffusion (a model
-// of physics/density_diffusion.hpp), the walls (Adami et al. 2012), the contact (spring-dashpot) and the film through it.
+// of physics/density_diffusion.hpp), the walls (Adami et al. 2012), the contact (spring-dashpot)
+// and the film through it.
 // Rebuilt whenever a parameter changes.
 #include <cstddef>
 

@@ -3,8 +3,7 @@
 // under it through the film) with contact.film = "wet", and with "sealed" (the coupling alone, no
 // pressure between solids) only the load of the water above it, rho g (H - h) B downward. Held 2 dx above the floor, with water under it, it
 // feels rho g A through the fluid and the solid pairs across the gap. The 2 % is the level the
-// project set for a body at rest on the floor (reference/README.md); the 5 % for a block across
-// the floor's lattice is the level asked of the film before it was built (docs/verification.md).
+// project set for a body at rest on the floor (reference/README.md).
 #define BOOST_TEST_MODULE static_film
 #include <boost/test/unit_test.hpp>
 
@@ -20,20 +19,21 @@ using namespace particula;
 namespace {
 constexpr double rho = 1000.0, g = 9.81, H = 0.52, width = 0.2, height = 0.1;
 
-// The block's fluid force after a number of steps, with its lower-left corner at (x0, y0).
-Vec held_block_force(double x0, double y0, const std::string& film, int steps = 100) {
-  const std::string text = R"(
-[fluid]
-rho0 = 1000.0
-sound_speed = 25.0
-mu = 1.0e-3
-[numerics]
-dx = 0.02
+// The water and the numerics of the catalogue's bodies family, at spacing dx and sound speed c.
+std::string bodies_family(double dx, double c) {
+  return "[fluid]\nrho0 = 1000.0\nsound_speed = " + std::to_string(c) + "\nmu = 1.0e-3\n[numerics]\ndx = " +
+         std::to_string(dx) + R"(
 h_over_dx = 2.0
 kernel = "wendland_c2"
 density = "continuity"
 viscosity = "full_stress"
 artificial_alpha = 0.05
+)";
+}
+
+// The block's fluid force after a number of steps, with its lower-left corner at (x0, y0).
+Vec held_block_force(double x0, double y0, const std::string& film, int steps = 100) {
+  const std::string text = bodies_family(0.02, 25.0) + R"(
 [[fluid_region]]
 lo = [0.0, 0.0]
 hi = [1.0, 0.52]
@@ -73,14 +73,6 @@ BOOST_AUTO_TEST_CASE(sealed_contact_carries_the_water_above) {
   BOOST_TEST(std::abs(f.y() - load) < 0.02 * std::abs(load), "fluid force " << f.y() << " N/m, sealed " << load);
 }
 
-BOOST_AUTO_TEST_CASE(wet_film_across_the_lattice) {
-  // the block a quarter spacing along the floor from its particles, as the run starts (its side
-  // faces are then off the fluid's lattice, and the flow that fills the gaps moves the water)
-  const double buoyancy = rho * g * width * height;
-  const Vec f = held_block_force(0.405, 0.0, "wet", 0);
-  BOOST_TEST(std::abs(f.y() - buoyancy) < 0.05 * buoyancy, "fluid force " << f.y() << " N/m, rho g A " << buoyancy);
-}
-
 BOOST_AUTO_TEST_CASE(water_under_a_block_near_the_floor) {
   // 2 dx of water under the block: fluid and solid pairs across the gap, no film
   const double buoyancy = rho * g * width * height;
@@ -89,9 +81,11 @@ BOOST_AUTO_TEST_CASE(water_under_a_block_near_the_floor) {
 }
 
 BOOST_AUTO_TEST_CASE(wet_film_whatever_the_registration) {
-  // the block an eighth and half a spacing along the floor from its particles, as the run starts
+  // the block an eighth, a quarter and half a spacing along the floor from its particles, as the
+  // run starts (its side faces are then off the fluid's lattice, and the flow that fills the gaps
+  // moves the water)
   const double buoyancy = rho * g * width * height;
-  for (const double offset : {0.0025, 0.01}) {
+  for (const double offset : {0.0025, 0.005, 0.01}) {
     const Vec f = held_block_force(0.4 + offset, 0.0, "wet", 0);
     BOOST_TEST_CONTEXT("offset " << offset) {
       BOOST_TEST(std::abs(f.y() - buoyancy) < 0.02 * buoyancy, "fluid force " << f.y() << " N/m, rho g A " << buoyancy);
@@ -102,23 +96,12 @@ BOOST_AUTO_TEST_CASE(wet_film_whatever_the_registration) {
 }
 
 BOOST_AUTO_TEST_CASE(light_block_lifts_off_the_floor) {
-  // A block of density 800 (48 x 24 mm) released on the floor of water 52 mm deep, dx = 4 mm: it
-  // must lift off and rise past 2 dx in 0.4 s (light_body_on_floor's set-up at its coarse level;
-  // its centre is 3.7 dx up there). With the sealed contact it stays down; without the film's
-  // closed opening it hovers under 1 dx.
+  // A block of density 800 (48 x 24 mm) released on the floor of water 52 mm deep, dx = 4 mm
+  // (light_body_on_floor's set-up at its coarse level). A regression guard, its threshold chosen
+  // after the runs: 2 dx at 0.4 s lies between the model's 3.7 dx and the 0.25 dx it lifts with
+  // the film's opening left open (a hover); with the sealed contact it stays down.
   auto lift = [](const std::string& film) {
-    const std::string text = R"(
-[fluid]
-rho0 = 1000.0
-sound_speed = 7.2
-mu = 1.0e-3
-[numerics]
-dx = 0.004
-h_over_dx = 2.0
-kernel = "wendland_c2"
-density = "continuity"
-viscosity = "full_stress"
-artificial_alpha = 0.05
+    const std::string text = bodies_family(0.004, 7.2) + R"(
 [[fluid_region]]
 lo = [0.0, 0.0]
 hi = [0.14, 0.052]
