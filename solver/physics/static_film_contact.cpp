@@ -29,12 +29,13 @@ auto* find_contact(C& contacts, std::int32_t b, std::int32_t other) {
 }  // namespace
 
 std::vector<FilmContact> StaticFilmContact::film_pressures(BodyParticles& B, WallParticles& Wl, const CellList& wall_cells,
-                                            const CellList& body_cells, const std::vector<double>& shepard_bodies,
+                                            const CellList& body_cells, const PairList& body_fluid,
+                                            const std::vector<double>& shepard_bodies,
                                             const std::vector<double>& shepard_walls, Reciprocals& RB,
                                             Reciprocals& RW) const {
   return std::visit(
       [&](const auto& kernel_) {
-        return film_pressures_with(kernel_, B, Wl, wall_cells, body_cells, shepard_bodies, shepard_walls, RB, RW);
+        return film_pressures_with(kernel_, B, Wl, wall_cells, body_cells, body_fluid, shepard_bodies, shepard_walls, RB, RW);
       },
       kernel);
 }
@@ -42,6 +43,7 @@ std::vector<FilmContact> StaticFilmContact::film_pressures(BodyParticles& B, Wal
 template <class K>
 std::vector<FilmContact> StaticFilmContact::film_pressures_with(const K& kernel_, BodyParticles& B, WallParticles& Wl,
                                                  const CellList& wall_cells, const CellList& body_cells,
+                                                 const PairList& body_fluid,
                                                  const std::vector<double>& shepard_bodies,
                                                  const std::vector<double>& shepard_walls, Reciprocals& RB,
                                                  Reciprocals& RW) const {
@@ -105,6 +107,57 @@ std::vector<FilmContact> StaticFilmContact::film_pressures_with(const K& kernel_
   std::vector<std::size_t> wetted;
   for (std::size_t k = 0; k < n; ++k)
     if (!film_b[k] && shepard_bodies[k] * V >= 0.5 * face_shepard) wetted.push_back(k);
+  // the flooded contacts: pressed by the body's apparent weight, with fluid in the gap of one of
+  // their particles more than a support from the body's wetted particles (the gap's rims)
+  std::vector<double> excess_mass;  // per body: m - rho0 V
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto b = static_cast<std::size_t>(B.body[k]);
+    if (b >= excess_mass.size()) excess_mass.resize(b + 1, 0.0);
+    excess_mass[b] += B.m[k] - eos.rho0 * B.volume[k];
+  }
+  auto pressed = [&](const FilmContact& c) {
+    return c.normal_gap < gap && excess_mass[static_cast<std::size_t>(c.body)] * gravity.dot(c.normal) < 0.0;
+  };
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!film_b[k] || body_fluid.pairs_of(k) == 0) continue;
+    const std::int32_t own = B.body[k];
+    bool rim = false;
+    for (std::size_t j : wetted)
+      if (B.body[j] == own && wall_cells.domain().separation(B.x[j], B.x[k]).squaredNorm() <= reach * reach) {
+        rim = true;
+        break;
+      }
+    if (rim) continue;
+    body_fluid.for_each(k, [&](std::uint32_t, const Vec& xkj, double, const Vec&) {
+      for (auto& c : contacts) {
+        if (c.body != own || c.flooded || !pressed(c)) continue;
+        const double d = xkj.dot(c.normal);
+        if (d > 0.25 * dx && d < c.normal_gap && (xkj - d * c.normal).norm() < 0.5 * dx) c.flooded = true;
+      }
+    });
+  }
+  auto flooded = [&](std::int32_t b, std::int32_t other) {
+    const FilmContact* c = find_contact(contacts, b, other);
+    return c != nullptr && c->flooded;
+  };
+  // a flooded contact's particles keep their ghost states (unless dry, with another contact)
+  if (std::any_of(contacts.begin(), contacts.end(), [](const FilmContact& c) { return c.flooded; })) {
+    for (std::size_t k = 0; k < n; ++k) {
+      if (!film_b[k] || shepard_bodies[k] <= 0.0) continue;
+      const std::int32_t own = B.body[k];
+      bool other_film = false;
+      wall_cells.for_each_neighbour(B.x[k], gap, [&](std::uint32_t, const Vec&, double r) {
+        if (r < gap && !flooded(own, -1)) other_film = true;
+      });
+      if (several)
+        body_cells.for_each_neighbour(B.x[k], gap, [&](std::uint32_t j, const Vec&, double r) {
+          if (r < gap && B.body[j] != own && !flooded(own, B.body[j])) other_film = true;
+        });
+      if (!other_film) film_b[k] = 0;
+    }
+    for (std::size_t j = 0; j < Wl.size(); ++j)
+      if (film_w[j] && shepard_walls[j] > 0.0 && flooded(body_of_wall[j], -1)) film_w[j] = 0;
+  }
   // p = q + rho0 g . x at x, q averaged over the wetted particles of body b by 1/|x_j - x|^2
   auto film = [&](std::int32_t b, const Vec& x, double& p) {
     double sq = 0.0, sw = 0.0;
@@ -142,12 +195,12 @@ void StaticFilmContact::add_solid_pressure_forces(BodyParticles& B, const WallPa
   if (!wet || n == 0 || contacts.empty()) return;
   const double d0 = distance * dx;
   const double gap = (distance + 0.5) * dx;
-  // the shift that closes a film contact's opening: the other solid's particles moved toward the
-  // body along the normal until the two faces are at the contact distance; none for a contact
-  // open wide enough to hold fluid, or pressed closer than the contact distance
+  // the shift that brings a film contact's opening to the contact distance: the other solid's
+  // particles moved along the normal, toward the body across a gap, away from it where the
+  // solids have pressed closer; none for a contact open wide enough to hold fluid, or flooded
   auto closing = [&](std::int32_t b, std::int32_t other) -> Vec {
     const FilmContact* c = find_contact(contacts, b, other);
-    if (c == nullptr || c->normal.squaredNorm() == 0.0 || c->normal_gap >= gap || c->normal_gap <= d0)
+    if (c == nullptr || c->flooded || c->normal.squaredNorm() == 0.0 || c->normal_gap >= gap)
       return Vec::Zero();
     return (c->normal_gap - d0) * c->normal;
   };

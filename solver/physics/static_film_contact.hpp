@@ -28,14 +28,31 @@
 // A body is in film contact with the walls or another body while its opening from them (the
 // least distance along the contact's normal, -sum grad_k W over their pairs, between its
 // particles and theirs) lies between the contact distance and (contact.distance + 1/2) dx: a gap
-// too thin for a fluid particle. The pressure terms across a film contact are then taken with the
-// other solid's particles moved along the normal to close that opening: the film's load does not
-// depend on how far such a gap has opened, as the plain sums would (a light block lifting off
-// loses a tenth of the film's load within an opening of dx/6, and hovers there). The plain sums do
-// not depend on how the two lattices register: a block held on the floor an eighth, a quarter
-// and half a spacing across the floor's lattice feels 196.6-196.7 N/m. As the fluid flows into a
-// widening gap the particles it wets leave the film. All walls count as one solid: a body
-// touching the floor and a side wall at once gets one normal between the two.
+// too thin for a fluid particle, or below it. The pressure terms across a film contact are then
+// taken with the other solid's particles moved along the normal to bring that opening to the
+// contact distance: the film's load does not depend on how far such a gap has opened, as the
+// plain sums would (a light block lifting off loses a tenth of the film's load within an opening
+// of dx/6, and hovers there), nor on how far the two lattices have pressed into each other (a
+// block held in the troughs between the floor's particles, half a spacing across and 0.134 dx
+// down, felt 113 N/m more than on their crests, 58 % of its buoyancy, and a body resting there
+// had its contact carry less than half its apparent weight). The plain sums do not depend on how
+// the two lattices register: a block held on the floor an eighth, a quarter and half a spacing
+// across the floor's lattice feels 196.6-196.7 N/m. As the fluid flows into a widening gap the
+// particles it wets leave the film. All walls count as one solid: a body touching the floor and a
+// side wall at once gets one normal between the two.
+//
+// A film contact is flooded, and has no film, where the body's apparent weight presses it onto
+// the other solid ((m - rho0 V) g . n < 0, n the contact's normal toward the body) and a fluid
+// particle lies in its gap (between a body particle of the contact and the other solid: more
+// than a quarter spacing toward the other, within half a spacing across) more than a support
+// from every wetted particle of the body, i.e. away from the gap's rims. Water left under a body
+// its weight presses down is resolved fluid, which the film would count a second time (a
+// rectangle of density 2000 at dx = 0.01 came to rest on such a layer, 0.5 dx up, its contact
+// carrying nothing); a flooded contact's particles keep their ghost states, and the coupling
+// alone presses the layer out, as without the film. Under a light body, whose
+// apparent weight lifts it, the water drawn in at the rims as the gap widens is what the film
+// stands for (without that condition a block of density 800 stayed on the floor at dx = 1 mm:
+// the water crossed a support of its gap before the gap had opened).
 // With film = sealed a body feels the fluid through the ghost-fluid coupling alone, as before the
 // film: no pressure between solids, none under a contact, which seals it as a suction cup.
 #include <limits>
@@ -44,6 +61,7 @@
 #include "core/particles.hpp"
 #include "kernels/kernels.hpp"
 #include "neighbours/cell_list.hpp"
+#include "neighbours/pair_list.hpp"
 #include "physics/pair_terms.hpp"
 #include "physics/tait.hpp"
 
@@ -55,6 +73,7 @@ struct FilmContact {
   std::int32_t body = 0, other = -1;
   Vec normal = Vec::Zero();
   double normal_gap = std::numeric_limits<double>::infinity();  // the pairs' least distance along the normal
+  bool flooded = false;  // fluid is trapped in the gap of a pressed contact, away from its rims: no film
 };
 
 
@@ -78,12 +97,13 @@ struct StaticFilmContact {
   // the film's particles times the body's wetted ones.
   // Returns the contacts.
   std::vector<FilmContact> film_pressures(BodyParticles& B, WallParticles& walls, const CellList& wall_cells,
-                                          const CellList& body_cells, const std::vector<double>& shepard_bodies,
+                                          const CellList& body_cells, const PairList& body_fluid,
+                                          const std::vector<double>& shepard_bodies,
                                           const std::vector<double>& shepard_walls, Reciprocals& body_recip,
                                           Reciprocals& wall_recip) const;
   template <class K>
   std::vector<FilmContact> film_pressures_with(const K& kernel, BodyParticles& B, WallParticles& walls, const CellList& wall_cells,
-                                const CellList& body_cells, const std::vector<double>& shepard_bodies,
+                                const CellList& body_cells, const PairList& body_fluid, const std::vector<double>& shepard_bodies,
                                 const std::vector<double>& shepard_walls, Reciprocals& body_recip,
                                 Reciprocals& wall_recip) const;
 

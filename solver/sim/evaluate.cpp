@@ -375,7 +375,7 @@ void evaluate_passes(const Models& M, State& S, Neighbours& N, Scratch& X, doubl
 #pragma omp barrier
     // the film's pressure in the contacts (one thread; the single's barrier ends it)
 #pragma omp single
-    X.film_contacts = M.film.film_pressures(S.body_particles, S.walls, N.walls, N.bodies, X.shepard_bodies,
+    X.film_contacts = M.film.film_pressures(S.body_particles, S.walls, N.walls, N.bodies, N.bf, X.shepard_bodies,
                                             X.shepard_walls, X.body_recip, X.wall_recip);
     if (stress_pass) {
       with_pair_models(M, [&](auto pm) { fluid_stress<typename decltype(pm)::Viscosity>(M, S, N, X); });

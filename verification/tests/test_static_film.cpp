@@ -95,6 +95,18 @@ BOOST_AUTO_TEST_CASE(wet_film_whatever_the_registration) {
   BOOST_TEST(std::abs(held_block_force(0.41, 0.0, "wet", 0).x()) < 1e-6 * buoyancy);
 }
 
+BOOST_AUTO_TEST_CASE(wet_film_whatever_the_pressing) {
+  // A face resting on the floor's particles slides into the troughs between them: half a spacing
+  // across, (1 - sqrt(3)/2) dx below the line of their tops. The film's load is taken at the
+  // contact distance, so it is there what it is on the crests. The film's part of the load is the
+  // wet force less the sealed one at the same place (the water above and beside the block is
+  // the same in both, and its lattice does not register with a top face lowered by the relief).
+  const double dx = 0.02, relief = (1.0 - std::sqrt(3.0) / 2.0) * dx, x0 = 0.4 + 0.5 * dx;
+  auto film_load = [&](double y0) { return held_block_force(x0, y0, "wet", 0).y() - held_block_force(x0, y0, "sealed", 0).y(); };
+  const double crest = film_load(0.0), trough = film_load(-relief);
+  BOOST_TEST(std::abs(trough - crest) < 0.02 * crest, "film's load " << trough << " N/m in the troughs, " << crest << " on the crests");
+}
+
 BOOST_AUTO_TEST_CASE(light_block_lifts_off_the_floor) {
   // A block of density 800 (48 x 24 mm) released on the floor of water 52 mm deep, dx = 4 mm
   // (light_body_on_floor's set-up at its coarse level). A regression guard, its threshold chosen
