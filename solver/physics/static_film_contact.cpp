@@ -115,12 +115,21 @@ std::vector<FilmContact> StaticFilmContact::film_pressures_with(const K& kernel_
     if (b >= excess_mass.size()) excess_mass.resize(b + 1, 0.0);
     excess_mass[b] += B.m[k] - eos.rho0 * B.volume[k];
   }
-  auto pressed = [&](const FilmContact& c) {
-    return c.normal_gap < gap && excess_mass[static_cast<std::size_t>(c.body)] * gravity.dot(c.normal) < 0.0;
+  std::vector<unsigned char> pressed(contacts.size(), 0);
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    const FilmContact& c = contacts[i];
+    pressed[i] = c.normal_gap < gap && excess_mass[static_cast<std::size_t>(c.body)] * gravity.dot(c.normal) < 0.0;
+  }
+  // a contact still to test: pressed, of body b, and not yet found flooded
+  auto open_to_test = [&](std::size_t i, std::int32_t b) {
+    return pressed[i] && contacts[i].body == b && !contacts[i].flooded;
   };
   for (std::size_t k = 0; k < n; ++k) {
     if (!film_b[k] || body_fluid.pairs_of(k) == 0) continue;
     const std::int32_t own = B.body[k];
+    bool any = false;  // the rim search below only where some contact of this body is to test
+    for (std::size_t i = 0; i < contacts.size() && !any; ++i) any = open_to_test(i, own);
+    if (!any) continue;
     bool rim = false;
     for (std::size_t j : wetted)
       if (B.body[j] == own && wall_cells.domain().separation(B.x[j], B.x[k]).squaredNorm() <= reach * reach) {
@@ -129,8 +138,9 @@ std::vector<FilmContact> StaticFilmContact::film_pressures_with(const K& kernel_
       }
     if (rim) continue;
     body_fluid.for_each(k, [&](std::uint32_t, const Vec& xkj, double, const Vec&) {
-      for (auto& c : contacts) {
-        if (c.body != own || c.flooded || !pressed(c)) continue;
+      for (std::size_t i = 0; i < contacts.size(); ++i) {
+        if (!open_to_test(i, own)) continue;
+        FilmContact& c = contacts[i];
         const double d = xkj.dot(c.normal);
         if (d > 0.25 * dx && d < c.normal_gap && (xkj - d * c.normal).norm() < 0.5 * dx) c.flooded = true;
       }
